@@ -1,0 +1,30 @@
+# Shared settings for SplineCell's own targets: warnings (as errors), include root, sanitizers.
+
+add_library(splinecell_options INTERFACE)
+target_compile_options(splinecell_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough
+  $<$<BOOL:${SPLINECELL_WERROR}>:-Werror>)
+target_compile_definitions(splinecell_options INTERFACE
+  QT_NO_KEYWORDS QT_NO_URL_CAST_FROM_STRING
+  $<$<CONFIG:Debug>:SPLINECELL_DEBUG>)
+target_include_directories(splinecell_options INTERFACE
+  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+
+if(SPLINECELL_SANITIZE)
+  target_compile_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE})
+endif()
+
+# splinecell_add_library(NAME DIR LIBS...) — a static library from every .cpp/.h under DIR.
+# Sources are globbed (CONFIGURE_DEPENDS) so that a new class is one new file pair; data/ and
+# fuzz/ sub-folders are excluded.
+function(splinecell_add_library name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  list(FILTER _sources EXCLUDE REGEX "/(data|fuzz)/")
+  add_library(${name} STATIC ${_sources})
+  target_link_libraries(${name} PUBLIC splinecell_options ${ARG_LIBS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()

@@ -1,0 +1,33 @@
+#include "core/storage/Schema.h"
+
+namespace sc::core::storage {
+
+namespace {
+
+std::vector<Migration> buildMigrations()
+{
+    std::vector<Migration> m;
+
+    m.push_back(
+        { 1,
+          QStringLiteral("meta"),
+          { QStringLiteral("CREATE TABLE meta (key VARCHAR(64) PRIMARY KEY, value TEXT NOT NULL)") } });
+
+    return m;
+}
+
+} // namespace
+
+const std::vector<Migration> &Schema::migrations()
+{
+    static const std::vector<Migration> kMigrations = buildMigrations();
+    return kMigrations;
+}
+
+int Schema::latestVersion()
+{
+    const auto &m = migrations();
+    return m.empty() ? 0 : m.back().version;
+}
+
+} // namespace sc::core::storage

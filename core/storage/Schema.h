@@ -1,0 +1,20 @@
+#pragma once
+
+#include "core/storage/Migration.h"
+
+#include <vector>
+
+namespace sc::core::storage {
+
+/**
+ * @brief SplineCell's ordered list of migrations. Each capability appends its own; a shipped
+ * migration is never edited, only followed by a new one.
+ */
+class Schema
+{
+public:
+    static const std::vector<Migration> &migrations();
+    static int latestVersion();
+};
+
+} // namespace sc::core::storage

@@ -1,0 +1,23 @@
+# Google Benchmark programs. They build with the project; they run only on request:
+#   cmake --build build --target bench          (runs every benchmark, prints the figures)
+#   ctest --test-dir build -L bench             (when configured with -DSPLINECELL_BENCHMARK_TESTS=ON)
+find_package(benchmark REQUIRED)
+option(SPLINECELL_BENCHMARK_TESTS "Register the benchmarks as ctest entries labelled 'bench'" OFF)
+
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+set(_run_commands)
+foreach(_src IN LISTS _benches)
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE splinecell_core benchmark::benchmark splinecell_options)
+  target_compile_definitions(${_name} PRIVATE SPLINECELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  list(APPEND _run_commands COMMAND ${_name})
+  if(SPLINECELL_BENCHMARK_TESTS)
+    add_test(NAME bench/${_name} COMMAND ${_name})
+    set_tests_properties(bench/${_name} PROPERTIES LABELS bench)
+  endif()
+endforeach()
+if(_benches)
+  add_custom_target(bench ${_run_commands} USES_TERMINAL
+    COMMENT "Running SplineCell benchmarks")
+endif()

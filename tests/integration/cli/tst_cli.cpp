@@ -1,0 +1,189 @@
+#include "core/storage/Schema.h"
+
+#include "splinecell/Version.h"
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRandomGenerator>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run runProgram(const QString &program, const QStringList &args, const QString &workDir = {})
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("XDG_DATA_HOME"),
+               QDir::tempPath() + QStringLiteral("/splinecell-cli-test-data"));
+    p.setProcessEnvironment(env);
+    if (!workDir.isEmpty())
+        p.setWorkingDirectory(workDir);
+    p.start(program, args);
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    return { p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+             p.readAllStandardError() };
+}
+
+Run cli(const QStringList &args)
+{
+    return runProgram(QStringLiteral(SPLINECELL_CLI_PATH), args);
+}
+
+} // namespace
+
+/// @brief splinecell-cli and splinecell as a user runs them: exit codes, JSON shape, refusals.
+class TestCli : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void exitCodes_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("stderrContains");
+        QTest::newRow("no command") << QStringList {} << 2 << "no command";
+        QTest::newRow("unknown command")
+            << QStringList { QStringLiteral("frobnicate") } << 2 << "unknown command 'frobnicate'";
+        QTest::newRow("missing sub-command") << QStringList { QStringLiteral("db") } << 2 << "db check";
+        QTest::newRow("unknown option")
+            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--nope") } << 2
+            << "nope";
+        QTest::newRow("stray argument")
+            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("extra") } << 2
+            << "extra";
+        QTest::newRow("help") << QStringList { QStringLiteral("--help") } << 0 << "";
+        QTest::newRow("command help")
+            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--help") } << 0
+            << "";
+        QTest::newRow("version") << QStringList { QStringLiteral("--version") } << 0 << "";
+    }
+
+    void exitCodes()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        QFETCH(QString, stderrContains);
+        const Run r = cli(args);
+        QCOMPARE(r.exitCode, exitCode);
+        QVERIFY2(QString::fromUtf8(r.err).contains(stderrContains), r.err.constData());
+    }
+
+    void dbCheckCreatesAndReportsJson()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("new.db"));
+        const Run r = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
+                            QStringLiteral("--json") });
+        QCOMPARE(r.exitCode, 0);
+        QJsonParseError error;
+        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
+        QVERIFY2(error.error == QJsonParseError::NoError, r.out.constData());
+        const QJsonObject o = doc.object();
+        QCOMPARE(o.value(QStringLiteral("path")).toString(), QFileInfo(path).absoluteFilePath());
+        QCOMPARE(o.value(QStringLiteral("schema_version")).toInt(),
+                 sc::core::storage::Schema::latestVersion());
+        QCOMPARE(o.value(QStringLiteral("integrity")).toString(), QStringLiteral("ok"));
+        QCOMPARE(o.value(QStringLiteral("journal_mode")).toString(), QStringLiteral("wal"));
+        QVERIFY(o.value(QStringLiteral("tables")).toObject().contains(QStringLiteral("schema_version")));
+        QVERIFY(QFile::exists(path));
+
+        const Run human
+            = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path });
+        QCOMPARE(human.exitCode, 0);
+        QVERIFY(human.out.contains("schema version"));
+        QVERIFY(human.out.contains("0 migration(s) applied now"));
+    }
+
+    void dbCheckRefusesRandomBytes()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("random.db"));
+        QByteArray bytes(8192, '\0');
+        QRandomGenerator gen(99);
+        for (char &c : bytes)
+            c = char(gen.bounded(256));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(bytes);
+        }
+        const Run r = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
+                            QStringLiteral("--json") });
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY2(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()), r.err.constData());
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), bytes);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList { QStringLiteral("random.db") });
+    }
+
+    void guiVersionAndHelpNeedNoDisplay()
+    {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(SPLINECELL_GUI_PATH), { QStringLiteral("--version") });
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(p.readAllStandardOutput().contains(sc::kVersion));
+    }
+
+    void guiScreenshotsWriteOnePngPerPanel()
+    {
+        QTemporaryDir dir;
+        const QString shots = dir.filePath(QStringLiteral("shots"));
+        const Run r = runProgram(QStringLiteral(SPLINECELL_GUI_PATH),
+                                 { QStringLiteral("--db"), dir.filePath(QStringLiteral("gui.db")),
+                                   QStringLiteral("--screenshots"), shots });
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QStringList pngs = QDir(shots).entryList({ QStringLiteral("*.png") }, QDir::Files, QDir::Name);
+        QVERIFY(!pngs.isEmpty());
+        QCOMPARE(pngs.size(), QString::fromUtf8(r.out).split(QLatin1Char('\n'), Qt::SkipEmptyParts).size());
+        QVERIFY(pngs.first().startsWith(QStringLiteral("01-")));
+        for (const QString &png : pngs) {
+            QFile f(QDir(shots).filePath(png));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QVERIFY2(f.size() > 10000 && f.read(8) == QByteArray("\x89PNG\r\n\x1a\n", 8), qPrintable(png));
+        }
+    }
+
+    void guiRefusesBadDatabase()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("bad.db"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("not a database at all, just text");
+        }
+        const Run r = runProgram(QStringLiteral(SPLINECELL_GUI_PATH),
+                                 { QStringLiteral("--db"), path, QStringLiteral("--screenshots"),
+                                   dir.filePath(QStringLiteral("s")) });
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()));
+        QVERIFY(!QDir(dir.filePath(QStringLiteral("s"))).exists());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QIcon>
+#include <QString>
+#include <QWidget>
+
+namespace sc::ui {
+
+/**
+ * @brief A page of the main window (one class per panel). The MainWindow lists panels in its
+ * navigation and the screenshot mode renders each of them.
+ */
+class Panel : public QWidget
+{
+    Q_OBJECT
+public:
+    using QWidget::QWidget;
+
+    /// Stable identifier: objectName of the panel, file name of its screenshot.
+    virtual QString panelId() const = 0;
+    /// Navigation text.
+    virtual QString title() const = 0;
+    virtual QIcon icon() const { return {}; }
+
+    /// Called by the screenshot mode before the panel is rendered: load or compute whatever the
+    /// panel shows so that the picture shows real data. Returns when the panel is ready.
+    virtual void prepareScreenshot() { }
+
+Q_SIGNALS:
+    /// A short message for the status bar.
+    void statusMessage(const QString &message);
+};
+
+} // namespace sc::ui
