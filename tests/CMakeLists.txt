@@ -45,3 +45,8 @@ splinecell_register_tests(ui "splinecell_ui")
 if(SPLINECELL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The Debian package: built with CPack, inspected, its programs run from an extracted copy.
+add_test(NAME integration/packaging/deb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/packaging/check_package.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(integration/packaging/deb PROPERTIES LABELS integration TIMEOUT 600)
