@@ -59,7 +59,7 @@ private:
 /// Shorthand for returning an error with just a message (and optionally its location).
 inline Error makeError(QString message, QString file = {}, int line = 0, QString field = {})
 {
-    return Error { std::move(message), std::move(file), line, std::move(field) };
+    return Error {std::move(message), std::move(file), line, std::move(field)};
 }
 
 } // namespace sc::calibration

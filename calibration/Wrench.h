@@ -61,7 +61,7 @@ struct Wrench
     friend bool operator==(const Wrench &, const Wrench &) = default;
 
     /// Axis names in order, for reports and JSON keys.
-    static constexpr std::array<const char *, kAxes> kAxisNames { "Fx", "Fy", "Fz", "Mx", "My", "Mz" };
+    static constexpr std::array<const char *, kAxes> kAxisNames {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 };
 
 } // namespace sc::calibration

@@ -47,7 +47,7 @@ DatabasePanel::DatabasePanel(const AppContext &context, QWidget *parent)
 
     m_tables = new QTableWidget(0, 2, this);
     m_tables->setObjectName(QStringLiteral("databaseTables"));
-    m_tables->setHorizontalHeaderLabels({ tr("Table"), tr("Rows") });
+    m_tables->setHorizontalHeaderLabels({tr("Table"), tr("Rows")});
     m_tables->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_tables->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     m_tables->setEditTriggers(QAbstractItemView::NoEditTriggers);

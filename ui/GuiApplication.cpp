@@ -48,7 +48,7 @@ void GuiApplication::setApplicationIdentity()
 
 int GuiApplication::run(int &argc, char **argv)
 {
-    if (hasAnyArgument(argc, argv, { "--help", "-h", "--help-all", "--version", "-v" })) {
+    if (hasAnyArgument(argc, argv, {"--help", "-h", "--help-all", "--version", "-v"})) {
         // No window is needed to answer these, so they work without a display.
         QCoreApplication app(argc, argv);
         setApplicationIdentity();
@@ -56,7 +56,7 @@ int GuiApplication::run(int &argc, char **argv)
     }
     // The screenshot mode needs no screen: fall back to the offscreen platform when there is no
     // display and no platform was chosen.
-    if (hasAnyArgument(argc, argv, { "--screenshots" }) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")
+    if (hasAnyArgument(argc, argv, {"--screenshots"}) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")
         && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
 

@@ -81,7 +81,7 @@ int CliApplication::run(const QStringList &arguments, CliOutput &out)
     const QString name = command->words().join(QLatin1Char(' '));
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("splinecell-cli %1 — %2").arg(name, command->summary()));
-    const QCommandLineOption help({ QStringLiteral("h"), QStringLiteral("help") },
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
                                   QStringLiteral("Show this help."));
     const QCommandLineOption json(QStringLiteral("json"),
                                   QStringLiteral("Print one JSON document on stdout."));
@@ -89,7 +89,7 @@ int CliApplication::run(const QStringList &arguments, CliOutput &out)
     parser.addOption(json);
     command->configure(parser);
 
-    QStringList parseArgs { QStringLiteral("splinecell-cli ") + name };
+    QStringList parseArgs {QStringLiteral("splinecell-cli ") + name};
     parseArgs += args.mid(wordCount);
     if (!parser.parse(parseArgs)) {
         out.error(QStringLiteral("%1: %2 (see 'splinecell-cli %1 --help')").arg(name, parser.errorText()));

@@ -33,15 +33,15 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
         QJsonObject tables;
         for (const auto &[name, count] : info->tableCounts)
             tables.insert(name, count);
-        out.document(QJsonObject { { QStringLiteral("path"), info->path },
-                                   { QStringLiteral("schema_version"), info->schemaVersion },
-                                   { QStringLiteral("latest_schema_version"), info->latestSchemaVersion },
-                                   { QStringLiteral("migrations_applied"), db->migrationsApplied() },
-                                   { QStringLiteral("journal_mode"), info->journalMode },
-                                   { QStringLiteral("integrity"), info->integrityMessage },
-                                   { QStringLiteral("integrity_ok"), info->integrityOk },
-                                   { QStringLiteral("file_size_bytes"), info->fileSizeBytes },
-                                   { QStringLiteral("tables"), tables } });
+        out.document(QJsonObject {{QStringLiteral("path"), info->path},
+                                  {QStringLiteral("schema_version"), info->schemaVersion},
+                                  {QStringLiteral("latest_schema_version"), info->latestSchemaVersion},
+                                  {QStringLiteral("migrations_applied"), db->migrationsApplied()},
+                                  {QStringLiteral("journal_mode"), info->journalMode},
+                                  {QStringLiteral("integrity"), info->integrityMessage},
+                                  {QStringLiteral("integrity_ok"), info->integrityOk},
+                                  {QStringLiteral("file_size_bytes"), info->fileSizeBytes},
+                                  {QStringLiteral("tables"), tables}});
     } else {
         out.text(QStringLiteral("database:        %1").arg(info->path));
         out.text(QStringLiteral("schema version:  %1 (this build: %2; %3 migration(s) applied now)")

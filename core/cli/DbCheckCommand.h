@@ -11,7 +11,7 @@ namespace sc::core::cli {
 class DbCheckCommand : public Command
 {
 public:
-    QStringList words() const override { return { QStringLiteral("db"), QStringLiteral("check") }; }
+    QStringList words() const override { return {QStringLiteral("db"), QStringLiteral("check")}; }
     QString summary() const override
     {
         return QStringLiteral("Open, migrate and integrity-check a database; report its schema and tables.");

@@ -30,7 +30,7 @@ constexpr int kSqliteLocked = 6;
 
 QString uniqueConnectionName()
 {
-    static std::atomic<quint64> counter { 0 };
+    static std::atomic<quint64> counter {0};
     return QStringLiteral("splinecell-%1-%2")
         .arg(reinterpret_cast<quintptr>(QThread::currentThreadId()))
         .arg(++counter);
@@ -204,7 +204,7 @@ Expected<std::unique_ptr<Database>> Database::open(const QString &requestedPath,
         if (!q.exec(QStringLiteral("PRAGMA journal_mode = WAL")) || !q.next())
             return makeError(QStringLiteral("cannot switch to WAL: ") + explain(q.lastError()), path);
         q.finish();
-        for (const char *pragma : { "PRAGMA foreign_keys = ON", "PRAGMA synchronous = NORMAL" }) {
+        for (const char *pragma : {"PRAGMA foreign_keys = ON", "PRAGMA synchronous = NORMAL"}) {
             if (auto ok = exec(db, QString::fromLatin1(pragma)); !ok)
                 return makeError(ok.error().message, path);
         }
@@ -261,7 +261,7 @@ Expected<DatabaseInfo> Database::info(Integrity integrity) const
         if (!q.exec(QStringLiteral("SELECT COUNT(*) FROM \"%1\"").arg(table)) || !q.next())
             return makeError(QStringLiteral("cannot count rows of %1: %2").arg(table, q.lastError().text()),
                              m_path);
-        out.tableCounts.append({ table, q.value(0).toLongLong() });
+        out.tableCounts.append({table, q.value(0).toLongLong()});
     }
     return out;
 }

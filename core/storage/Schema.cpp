@@ -1,5 +1,7 @@
 #include "core/storage/Schema.h"
 
+#include "core/access/AccessSchema.h"
+
 namespace sc::core::storage {
 
 namespace {
@@ -8,10 +10,13 @@ std::vector<Migration> buildMigrations()
 {
     std::vector<Migration> m;
 
-    m.push_back(
-        { 1,
-          QStringLiteral("meta"),
-          { QStringLiteral("CREATE TABLE meta (key VARCHAR(64) PRIMARY KEY, value TEXT NOT NULL)") } });
+    m.push_back({1,
+                 QStringLiteral("meta"),
+                 {QStringLiteral("CREATE TABLE meta (key VARCHAR(64) PRIMARY KEY, value TEXT NOT NULL)")}});
+
+    // Keep each capability's migration in version order; 4 must follow 2 (calibrations) and
+    // 3 (experience).
+    m.push_back(access::AccessSchema::migration());
 
     return m;
 }

@@ -36,8 +36,8 @@ Run runProgram(const QString &program, const QStringList &args, const QString &w
         p.kill();
         p.waitForFinished();
     }
-    return { p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-             p.readAllStandardError() };
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
 }
 
 Run cli(const QStringList &args)
@@ -60,19 +60,19 @@ private Q_SLOTS:
         QTest::addColumn<QString>("stderrContains");
         QTest::newRow("no command") << QStringList {} << 2 << "no command";
         QTest::newRow("unknown command")
-            << QStringList { QStringLiteral("frobnicate") } << 2 << "unknown command 'frobnicate'";
-        QTest::newRow("missing sub-command") << QStringList { QStringLiteral("db") } << 2 << "db check";
+            << QStringList {QStringLiteral("frobnicate")} << 2 << "unknown command 'frobnicate'";
+        QTest::newRow("missing sub-command") << QStringList {QStringLiteral("db")} << 2 << "db check";
         QTest::newRow("unknown option")
-            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--nope") } << 2
+            << QStringList {QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--nope")} << 2
             << "nope";
         QTest::newRow("stray argument")
-            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("extra") } << 2
+            << QStringList {QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("extra")} << 2
             << "extra";
-        QTest::newRow("help") << QStringList { QStringLiteral("--help") } << 0 << "";
+        QTest::newRow("help") << QStringList {QStringLiteral("--help")} << 0 << "";
         QTest::newRow("command help")
-            << QStringList { QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--help") } << 0
+            << QStringList {QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--help")} << 0
             << "";
-        QTest::newRow("version") << QStringList { QStringLiteral("--version") } << 0 << "";
+        QTest::newRow("version") << QStringList {QStringLiteral("--version")} << 0 << "";
     }
 
     void exitCodes()
@@ -89,8 +89,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("new.db"));
-        const Run r = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
-                            QStringLiteral("--json") });
+        const Run r = cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
+                           QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         QJsonParseError error;
         const QJsonDocument doc = QJsonDocument::fromJson(r.out, &error);
@@ -104,8 +104,7 @@ private Q_SLOTS:
         QVERIFY(o.value(QStringLiteral("tables")).toObject().contains(QStringLiteral("schema_version")));
         QVERIFY(QFile::exists(path));
 
-        const Run human
-            = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path });
+        const Run human = cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path});
         QCOMPARE(human.exitCode, 0);
         QVERIFY(human.out.contains("schema version"));
         QVERIFY(human.out.contains("0 migration(s) applied now"));
@@ -124,15 +123,15 @@ private Q_SLOTS:
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write(bytes);
         }
-        const Run r = cli({ QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
-                            QStringLiteral("--json") });
+        const Run r = cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
+                           QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.out.isEmpty());
         QVERIFY2(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()), r.err.constData());
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         QCOMPARE(f.readAll(), bytes);
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList { QStringLiteral("random.db") });
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList {QStringLiteral("random.db")});
     }
 
     void guiVersionAndHelpNeedNoDisplay()
@@ -142,7 +141,7 @@ private Q_SLOTS:
         env.remove(QStringLiteral("DISPLAY"));
         env.remove(QStringLiteral("QT_QPA_PLATFORM"));
         p.setProcessEnvironment(env);
-        p.start(QStringLiteral(SPLINECELL_GUI_PATH), { QStringLiteral("--version") });
+        p.start(QStringLiteral(SPLINECELL_GUI_PATH), {QStringLiteral("--version")});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 0);
         QVERIFY(p.readAllStandardOutput().contains(sc::kVersion));
@@ -153,10 +152,10 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString shots = dir.filePath(QStringLiteral("shots"));
         const Run r = runProgram(QStringLiteral(SPLINECELL_GUI_PATH),
-                                 { QStringLiteral("--db"), dir.filePath(QStringLiteral("gui.db")),
-                                   QStringLiteral("--screenshots"), shots });
+                                 {QStringLiteral("--db"), dir.filePath(QStringLiteral("gui.db")),
+                                  QStringLiteral("--screenshots"), shots});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        const QStringList pngs = QDir(shots).entryList({ QStringLiteral("*.png") }, QDir::Files, QDir::Name);
+        const QStringList pngs = QDir(shots).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
         QVERIFY(!pngs.isEmpty());
         QCOMPARE(pngs.size(), QString::fromUtf8(r.out).split(QLatin1Char('\n'), Qt::SkipEmptyParts).size());
         QVERIFY(pngs.first().startsWith(QStringLiteral("01-")));
@@ -177,8 +176,8 @@ private Q_SLOTS:
             f.write("not a database at all, just text");
         }
         const Run r = runProgram(QStringLiteral(SPLINECELL_GUI_PATH),
-                                 { QStringLiteral("--db"), path, QStringLiteral("--screenshots"),
-                                   dir.filePath(QStringLiteral("s")) });
+                                 {QStringLiteral("--db"), path, QStringLiteral("--screenshots"),
+                                  dir.filePath(QStringLiteral("s"))});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()));
         QVERIFY(!QDir(dir.filePath(QStringLiteral("s"))).exists());

@@ -42,11 +42,10 @@ std::vector<Migration> testMigrations(int count)
 {
     std::vector<Migration> m;
     for (int v = 1; v <= count; ++v)
-        m.push_back(
-            { v,
-              QStringLiteral("step%1").arg(v),
-              { QStringLiteral("CREATE TABLE t%1 (id INTEGER PRIMARY KEY, created_in INTEGER)").arg(v),
-                QStringLiteral("INSERT INTO t%1 (created_in) VALUES (%1)").arg(v) } });
+        m.push_back({v,
+                     QStringLiteral("step%1").arg(v),
+                     {QStringLiteral("CREATE TABLE t%1 (id INTEGER PRIMARY KEY, created_in INTEGER)").arg(v),
+                      QStringLiteral("INSERT INTO t%1 (created_in) VALUES (%1)").arg(v)}});
     return m;
 }
 
@@ -125,7 +124,7 @@ private Q_SLOTS:
         QList<int> versions;
         while (q.next())
             versions << q.value(0).toInt();
-        QCOMPARE(versions, (QList<int> { 1, 2, 3, 4 }));
+        QCOMPARE(versions, (QList<int> {1, 2, 3, 4}));
         for (int v = 1; v <= 4; ++v) {
             QVERIFY(q.exec(QStringLiteral("SELECT COUNT(*) FROM t%1").arg(v)) && q.next());
             QCOMPARE(q.value(0).toInt(), 1); // each migration's statements ran exactly once
@@ -149,10 +148,9 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("f.db"));
         std::vector<Migration> m = testMigrations(1);
-        m.push_back(
-            { 2,
-              QStringLiteral("broken"),
-              { QStringLiteral("CREATE TABLE half (id INTEGER)"), QStringLiteral("THIS IS NOT SQL") } });
+        m.push_back({2,
+                     QStringLiteral("broken"),
+                     {QStringLiteral("CREATE TABLE half (id INTEGER)"), QStringLiteral("THIS IS NOT SQL")}});
         Database::Options options;
         options.migrations = &m;
         auto db = Database::open(path, options);

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "core/access/AuditRecord.h"
+#include "core/access/Session.h"
+
+#include <QList>
+#include <QSqlDatabase>
+
+namespace sc::core::access {
+
+/**
+ * @brief Result of walking the audit chain.
+ */
+struct AuditVerification
+{
+    bool ok = true;
+    qint64 records = 0;
+    qint64 firstBadId = 0; ///< 0 when ok
+    QString problem; ///< what is wrong with that row
+};
+
+/**
+ * @brief The append-only audit log (table `audit_log`).
+ *
+ * Each row's hash covers its fields and the previous row's hash, so editing, inserting or
+ * deleting a row anywhere but at the end breaks the chain and verify() names the row. The
+ * SQLite triggers of the schema refuse UPDATE and DELETE as a second line. append() is meant to
+ * run inside the same transaction as the change it records.
+ */
+class AuditLog
+{
+public:
+    static calibration::Expected<AuditRecord> append(QSqlDatabase &db, const Session &session,
+                                                     const QString &action, const QString &target,
+                                                     const QString &before, const QString &after);
+    static calibration::Expected<QList<AuditRecord>> list(QSqlDatabase &db, int limit = -1);
+    static calibration::Expected<AuditVerification> verify(QSqlDatabase &db);
+
+    /// SHA-256 (hex) over the record's fields and the previous hash, length-prefixed.
+    static QString computeHash(const AuditRecord &record);
+};
+
+} // namespace sc::core::access

@@ -1,0 +1,39 @@
+#include "core/cli/AccountCommand.h"
+
+#include "core/cli/CliCredentials.h"
+#include "core/cli/DatabaseOption.h"
+#include "core/cli/ExitCode.h"
+
+namespace sc::core::cli {
+
+void AccountCommand::configure(QCommandLineParser &parser) const
+{
+    DatabaseOption::add(parser);
+    CliCredentials::add(parser);
+    for (const QString &a : arguments())
+        parser.addPositionalArgument(a, a);
+}
+
+int AccountCommand::run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out)
+{
+    const QString name = words().join(QLatin1Char(' '));
+    if (positional.size() != arguments().size()) {
+        out.error(QStringLiteral("%1: expected %2")
+                      .arg(name,
+                           arguments().isEmpty() ? QStringLiteral("no arguments")
+                                                 : arguments().join(QLatin1Char(' '))));
+        return kExitUsage;
+    }
+    auto db = DatabaseOption::open(parser, out);
+    if (!db)
+        return kExitFailure;
+    access::AccountStore accounts(*db);
+    auto session = CliCredentials::session(parser, accounts);
+    if (!session) {
+        out.error(session.error());
+        return kExitFailure;
+    }
+    return runWith(accounts, *session, positional, parser, out);
+}
+
+} // namespace sc::core::cli

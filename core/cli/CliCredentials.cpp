@@ -1,0 +1,60 @@
+#include "core/cli/CliCredentials.h"
+
+#include "core/access/AccountStore.h"
+
+#include <QTextStream>
+
+#include <cstdio>
+#include <termios.h>
+#include <unistd.h>
+
+namespace sc::core::cli {
+
+namespace {
+const QString kUserOption = QStringLiteral("user");
+}
+
+void CliCredentials::add(QCommandLineParser &parser)
+{
+    parser.addOption(QCommandLineOption(
+        kUserOption, QStringLiteral("Act as account NAME (password from $SPLINECELL_PASSWORD or asked for)."),
+        QStringLiteral("NAME")));
+}
+
+QString CliCredentials::readSecret(const QString &prompt)
+{
+    const bool terminal = ::isatty(STDIN_FILENO) == 1;
+    termios saved {};
+    if (terminal) {
+        std::fprintf(stderr, "%s", qPrintable(prompt));
+        std::fflush(stderr);
+        ::tcgetattr(STDIN_FILENO, &saved);
+        termios silent = saved;
+        silent.c_lflag &= ~tcflag_t(ECHO);
+        ::tcsetattr(STDIN_FILENO, TCSANOW, &silent);
+    }
+    QTextStream in(stdin);
+    const QString line = in.readLine();
+    if (terminal) {
+        ::tcsetattr(STDIN_FILENO, TCSANOW, &saved);
+        std::fprintf(stderr, "\n");
+    }
+    return line;
+}
+
+calibration::Expected<access::Session> CliCredentials::session(const QCommandLineParser &parser,
+                                                               access::AccountStore &accounts)
+{
+    auto start = accounts.startupSession();
+    if (!start)
+        return start.error();
+    if (!parser.isSet(kUserOption))
+        return *start;
+    const QString user = parser.value(kUserOption);
+    QString password = qEnvironmentVariable("SPLINECELL_PASSWORD");
+    if (password.isEmpty())
+        password = readSecret(QStringLiteral("Password for %1: ").arg(user));
+    return accounts.login(user, password);
+}
+
+} // namespace sc::core::cli
