@@ -5,6 +5,9 @@
 namespace sc::core::storage {
 class Database;
 }
+namespace sc::core::access {
+class AccessControl;
+}
 
 namespace sc::ui {
 
@@ -16,6 +19,7 @@ struct AppContext
 {
     core::storage::Database *database = nullptr;
     QString databasePath;
+    core::access::AccessControl *access = nullptr; ///< the GUI's session; may be null in tests
 };
 
 } // namespace sc::ui

@@ -1,5 +1,6 @@
 #include "ui/GuiApplication.h"
 
+#include "core/access/AccessControl.h"
 #include "core/cli/ExitCode.h"
 #include "core/storage/Database.h"
 #include "ui/MainWindow.h"
@@ -121,6 +122,9 @@ int runWithParser(const QStringList &arguments)
     AppContext context;
     context.database = db->get();
     context.databasePath = (*db)->path();
+
+    core::access::AccessControl access(context.databasePath);
+    context.access = &access;
 
     int code = kExitOk;
     {

@@ -1,6 +1,9 @@
 #include "ui/MainWindow.h"
 
 #include "ui/AboutDialog.h"
+#include "ui/LoginDialog.h"
+
+#include "core/access/AccessControl.h"
 
 #include <QAction>
 #include <QApplication>
@@ -62,12 +65,51 @@ MainWindow::MainWindow(const AppContext &context, std::vector<Panel *> panels, Q
 
     buildMenus();
     restoreWindowState();
+
+    if (auto *access = m_context.access) {
+        connect(access, &core::access::AccessControl::sessionChanged, this, &MainWindow::applySession);
+        applySession(access->session());
+        // Any key or click counts as activity for the idle log-out.
+        qApp->installEventFilter(this);
+    } else {
+        applySession(core::access::Session::accessControlDisabled());
+    }
+}
+
+bool MainWindow::eventFilter(QObject *watched, QEvent *event)
+{
+    if (m_context.access && (event->type() == QEvent::KeyPress || event->type() == QEvent::MouseButtonPress))
+        m_context.access->noteActivity();
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::applySession(const core::access::Session &session)
+{
+    m_accessLabel->setText(session.describe());
+    m_login->setEnabled(m_context.access && !session.accessControlOff);
+    m_logout->setEnabled(m_context.access && !session.accessControlOff && !session.user.isEmpty());
+    for (Panel *panel : m_panels)
+        panel->setSession(session);
 }
 
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
+    m_login = file->addAction(tr("Log &in…"), this, [this] {
+        if (!m_context.access)
+            return;
+        auto *dialog = new LoginDialog(*m_context.access, this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+    });
+    m_login->setObjectName(QStringLiteral("actionLogin"));
+    m_logout = file->addAction(tr("Log &out"), this, [this] {
+        if (m_context.access)
+            m_context.access->logout();
+    });
+    m_logout->setObjectName(QStringLiteral("actionLogout"));
+    file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName(QStringLiteral("actionQuit"));
     quit->setShortcut(QKeySequence::Quit);

@@ -38,10 +38,12 @@ public Q_SLOTS:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void buildMenus();
     void restoreWindowState();
+    void applySession(const core::access::Session &session);
 
     AppContext m_context;
     std::vector<Panel *> m_panels;
@@ -51,6 +53,8 @@ private:
     QLabel *m_databaseLabel = nullptr;
     QLabel *m_accessLabel = nullptr;
     QMenu *m_cellMenu = nullptr;
+    QAction *m_login = nullptr;
+    QAction *m_logout = nullptr;
 };
 
 } // namespace sc::ui

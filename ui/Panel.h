@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/access/Session.h"
+
 #include <QIcon>
 #include <QString>
 #include <QWidget>
@@ -25,6 +27,10 @@ public:
     /// Called by the screenshot mode before the panel is rendered: load or compute whatever the
     /// panel shows so that the picture shows real data. Returns when the panel is ready.
     virtual void prepareScreenshot() { }
+
+    /// The session changed (log-in, log-out, idle log-out): enable what the level allows and
+    /// say why the rest is locked. Core checks again on every change.
+    virtual void setSession(const core::access::Session &session) { Q_UNUSED(session) }
 
 Q_SIGNALS:
     /// A short message for the status bar.

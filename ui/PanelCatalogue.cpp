@@ -1,5 +1,7 @@
 #include "ui/PanelCatalogue.h"
 
+#include "ui/AccountsPanel.h"
+#include "ui/AuditPanel.h"
 #include "ui/DatabasePanel.h"
 
 namespace sc::ui {
@@ -8,6 +10,8 @@ std::vector<Panel *> PanelCatalogue::create(const AppContext &context)
 {
     std::vector<Panel *> panels;
     panels.push_back(new DatabasePanel(context));
+    panels.push_back(new AuditPanel(context));
+    panels.push_back(new AccountsPanel(context));
     return panels;
 }
 

@@ -3,6 +3,7 @@
 #include "core/access/AccessLevel.h"
 
 #include <QDateTime>
+#include <QMetaType>
 #include <QString>
 
 namespace sc::core::access {
@@ -20,3 +21,4 @@ struct Account
 };
 
 } // namespace sc::core::access
+Q_DECLARE_METATYPE(sc::core::access::Account)

@@ -1,0 +1,77 @@
+#pragma once
+
+#include "core/access/Account.h"
+#include "core/access/PasswordHash.h"
+#include "core/access/Session.h"
+
+#include <QDateTime>
+#include <QObject>
+#include <QThread>
+#include <QTimer>
+
+namespace sc::core::access {
+
+class AccountWorker;
+
+/**
+ * @brief The GUI's current session: who is logged in, at which level; logs out after an idle
+ * time. Logins and account changes run on a thread of their own (AccountWorker); results come
+ * back as signals. Everything that changes something takes session() and core checks it.
+ */
+class AccessControl : public QObject
+{
+    Q_OBJECT
+public:
+    static constexpr int kDefaultIdleLogoutSeconds = 10 * 60;
+
+    explicit AccessControl(const QString &databasePath, int iterations = PasswordHash::kDefaultIterations,
+                           QObject *parent = nullptr);
+    ~AccessControl() override;
+
+    const Session &session() const { return m_session; }
+    void setIdleLogoutSeconds(int seconds);
+    int idleLogoutSeconds() const { return m_idleSeconds; }
+
+    /// Something the user did: restarts the idle clock.
+    void noteActivity(const QDateTime &now = QDateTime::currentDateTimeUtc());
+    /// Logs out when idle longer than the idle time (called by a timer; public for tests).
+    void checkIdle(const QDateTime &now = QDateTime::currentDateTimeUtc());
+
+public Q_SLOTS:
+    void login(const QString &name, const QString &password);
+    void logout();
+    void refreshAccounts();
+    void addAccount(const QString &name, sc::core::access::AccessLevel level, const QString &password);
+    void removeAccount(const QString &name);
+    void setAccountLevel(const QString &name, sc::core::access::AccessLevel level);
+    void setAccountPassword(const QString &name, const QString &password);
+
+Q_SIGNALS:
+    void sessionChanged(const sc::core::access::Session &session);
+    void loginFailed(const QString &message);
+    void accountsListed(const QList<sc::core::access::Account> &accounts, bool accessControlOff);
+    void operationFinished(bool ok, const QString &message);
+
+    // To the worker (queued).
+    void loginRequested(const QString &name, const QString &password);
+    void listRequested();
+    void startupRequested();
+    void addRequested(const sc::core::access::Session &by, const QString &name, int level,
+                      const QString &password);
+    void removeRequested(const sc::core::access::Session &by, const QString &name);
+    void setLevelRequested(const sc::core::access::Session &by, const QString &name, int level);
+    void setPasswordRequested(const sc::core::access::Session &by, const QString &name,
+                              const QString &password);
+
+private:
+    void setSession(const Session &session);
+
+    QThread m_thread;
+    AccountWorker *m_worker = nullptr;
+    Session m_session = Session::anonymousOperator();
+    int m_idleSeconds = kDefaultIdleLogoutSeconds;
+    QDateTime m_lastActivity;
+    QTimer m_idleTimer;
+};
+
+} // namespace sc::core::access
