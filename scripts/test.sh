@@ -1,17 +1,42 @@
 #!/usr/bin/env bash
-# Command 2: install what is missing, build (Debug), run the whole test suite.
-# UI tests run with `-platform offscreen` on their own command lines (see tests/CMakeLists.txt).
+# Command 2: install what is missing, build, run the whole test suite. Three stages:
+#   1. Debug build, every test (unit, integration, fault, ui; UI tests with -platform offscreen
+#      on their own command line, see tests/CMakeLists.txt)
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build, unit, integration and fault tests
+#      (any finding aborts the test that made it)
+#   3. libFuzzer targets built with clang, each run briefly on its seed corpus
+# SPLINECELL_SKIP_SANITIZERS=1 or SPLINECELL_SKIP_FUZZ=1 leave out stage 2 or 3 (quicker local
+# runs); SPLINECELL_FUZZ_SECONDS sets the fuzzing time per target (default 20).
 # Benchmarks are built but not run here: `cmake --build build/debug --target bench`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
 
-BUILD_DIR=${SPLINECELL_BUILD_DIR:-build/debug}
 JOBS=$(nproc)
-echo "== configure ($BUILD_DIR, Debug)"
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug
-echo "== build"
-cmake --build "$BUILD_DIR" -j"$JOBS"
-echo "== test"
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" --timeout 900
+stages=0
+
+echo "== stage 1: Debug build and every test (build/debug)"
+cmake -S . -B build/debug -G Ninja -DCMAKE_BUILD_TYPE=Debug
+cmake --build build/debug -j"$JOBS"
+ctest --test-dir build/debug --output-on-failure -j"$JOBS" --timeout 900
+stages=$((stages + 1))
+
+if [ "${SPLINECELL_SKIP_SANITIZERS:-0}" != 1 ]; then
+  echo "== stage 2: AddressSanitizer + UBSan build, unit/integration/fault tests (build/asan)"
+  cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINECELL_SANITIZE=address,undefined \
+    -DSPLINECELL_BUILD_BENCHMARKS=OFF
+  cmake --build build/asan -j"$JOBS"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build/asan --output-on-failure -j"$JOBS" --timeout 1800 -L 'unit|integration|fault' \
+    -E 'integration/packaging'
+  stages=$((stages + 1))
+fi
+
+if [ "${SPLINECELL_SKIP_FUZZ:-0}" != 1 ]; then
+  echo "== stage 3: libFuzzer targets (build/fuzz)"
+  bash scripts/fuzz.sh "${SPLINECELL_FUZZ_SECONDS:-20}"
+  stages=$((stages + 1))
+fi
+
+echo "stages: $stages passed, 0 failed"
