@@ -1,0 +1,84 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "core/learning/AssemblyRecord.h"
+#include "core/learning/ExperienceBase.h"
+#include "core/storage/Database.h"
+#include "core/storage/Migration.h"
+
+#include <QSqlQuery>
+#include <QString>
+
+#include <cstdint>
+#include <memory>
+#include <unordered_set>
+
+namespace sc::core::storage {
+
+/**
+ * @brief The experience database and the assembly history in SQLite (issue 5).
+ *
+ * persistAssembly() writes one assembly — its row, every move record, the states it visited
+ * and, when it succeeded, its example sequence — in ONE transaction, so a crash loses at most
+ * the assembly in progress; only after the commit is the example added to the in-memory
+ * ExperienceBase, so memory and file never disagree. load() rebuilds the base on start.
+ *
+ * Ids are assigned here (MAX(id) + 1 inside the transaction) rather than by the driver, so
+ * the same SQL serves QPSQL. The store keeps prepared statements on @p database's connection:
+ * use it on the thread that owns the Database and destroy it before the Database.
+ */
+class ExperienceStore
+{
+public:
+    explicit ExperienceStore(Database &database);
+    ~ExperienceStore();
+    ExperienceStore(const ExperienceStore &) = delete;
+    ExperienceStore &operator=(const ExperienceStore &) = delete;
+
+    /// Schema migration version 3, "experience" (listed in Schema.cpp).
+    static Migration migration();
+
+    /// Replaces @p base's content by the stored examples; fills @p visited (when given) with
+    /// every state any stored assembly visited (GI_L's memory).
+    calibration::Expected<void> load(learning::ExperienceBase &base,
+                                     std::unordered_set<learning::StateKey> *visited = nullptr);
+
+    struct Persisted
+    {
+        std::int64_t assemblyId = 0;
+        std::uint32_t sequenceId
+            = 0; ///< 0 when no example was stored (failed assembly, or nothing carried the task)
+        std::size_t sequenceSteps = 0;
+    };
+    /// Persists @p record in one transaction (see the class comment) and sets record.id. With
+    /// @p base, a successful assembly's example (ExampleSequence::extract) joins it after the
+    /// commit. Nothing is written, and @p base is untouched, when anything fails.
+    calibration::Expected<Persisted> persistAssembly(learning::AssemblyRecord &record,
+                                                     learning::ExperienceBase *base);
+
+    /// The assembly with @p id and its moves, as stored.
+    calibration::Expected<learning::AssemblyRecord> assembly(std::int64_t id);
+    calibration::Expected<std::int64_t> assemblyCount();
+
+    /// Writes the stored examples as ExperienceCsv.
+    calibration::Expected<void> exportCsv(const QString &path);
+
+    enum class ImportMode { Replace, Append };
+    /// Reads an ExperienceCsv file and stores its examples (Replace: instead of the stored ones)
+    /// in one transaction; then reloads @p base (when given). Returns the number of examples read.
+    calibration::Expected<std::size_t> importCsv(const QString &path, ImportMode mode,
+                                                 learning::ExperienceBase *base);
+
+    /// Forgets the experience — examples and visited states — in one transaction; the assembly
+    /// history stays. Resets @p base (when given) after the commit.
+    calibration::Expected<void> reset(learning::ExperienceBase *base);
+
+private:
+    calibration::Expected<void> prepare();
+
+    Database &m_db;
+    struct Statements;
+    std::unique_ptr<Statements> m_statements;
+};
+
+} // namespace sc::core::storage
