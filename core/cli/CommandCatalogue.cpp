@@ -2,6 +2,14 @@
 
 #include "core/cli/AuditListCommand.h"
 #include "core/cli/AuditVerifyCommand.h"
+#include "core/cli/CalibrateAcceptCommand.h"
+#include "core/cli/CalibrateCheckCommand.h"
+#include "core/cli/CalibrateCouplingCommand.h"
+#include "core/cli/CalibrateElementsCommand.h"
+#include "core/cli/CalibrateExportAtiCommand.h"
+#include "core/cli/CalibrateGenerateLoadingCommand.h"
+#include "core/cli/CalibrateImportAtiCommand.h"
+#include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
 #include "core/cli/UserAddCommand.h"
 #include "core/cli/UserListCommand.h"
@@ -22,6 +30,14 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<UserPasswdCommand>());
     c.push_back(std::make_unique<AuditVerifyCommand>());
     c.push_back(std::make_unique<AuditListCommand>());
+    c.push_back(std::make_unique<CalibrateElementsCommand>());
+    c.push_back(std::make_unique<CalibrateCouplingCommand>());
+    c.push_back(std::make_unique<CalibrateCheckCommand>());
+    c.push_back(std::make_unique<CalibrateImportAtiCommand>());
+    c.push_back(std::make_unique<CalibrateExportAtiCommand>());
+    c.push_back(std::make_unique<CalibrateAcceptCommand>());
+    c.push_back(std::make_unique<CalibrateListCommand>());
+    c.push_back(std::make_unique<CalibrateGenerateLoadingCommand>());
     return c;
 }
 

@@ -1,6 +1,7 @@
 #include "core/storage/Schema.h"
 
 #include "core/access/AccessSchema.h"
+#include "core/storage/CalibrationStore.h"
 #include "core/storage/ExperienceStore.h"
 
 namespace sc::core::storage {
@@ -17,6 +18,7 @@ std::vector<Migration> buildMigrations()
 
     // Keep each capability's migration in version order; 4 must follow 2 (calibrations) and
     // 3 (experience).
+    m.push_back(CalibrationStore::migration());
     m.push_back(ExperienceStore::migration());
     m.push_back(access::AccessSchema::migration());
 

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "calibration/LoadingSet.h"
+
+#include <QString>
+
+namespace sc::calibration {
+
+/**
+ * @brief Reads an assembled-sensor loading set from CSV (format in calibration/data/README.md).
+ *
+ * Header (any order): `load_<unit>` (kgf, N, lbf), `dir_x`, `dir_y`, `dir_z` (any non-zero
+ * vector, normalised on reading), `point_x_<len>`, `point_y_<len>`, `point_z_<len>` (len m, mm
+ * or in; the same unit for the three), `element_1_V` … `element_6_V`. `#` comments, blank lines
+ * ignored. Errors name file, line and field, with the same rules as ElementCsvReader.
+ */
+class LoadingSetReader
+{
+public:
+    static Expected<LoadingSet> readFile(const QString &path);
+    static Expected<LoadingSet> parse(const QString &text, const QString &sourceName);
+    /// Writes @p set as CSV (loads in N, points in mm), the format readFile reads.
+    static QString toCsv(const LoadingSet &set, const QString &headerComment = {});
+};
+
+} // namespace sc::calibration

@@ -1,0 +1,246 @@
+// splinecell-cli calibrate …: the built program on the shipped files — exit codes and the JSON
+// shapes of issue 3 — and clear refusals of bad input.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+Run cli(const QStringList &args, const QString &dataHome = {})
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_DATA_HOME"),
+               dataHome.isEmpty() ? QDir::tempPath() + QStringLiteral("/splinecell-calibratecli-test")
+                                  : dataHome);
+    env.remove(QStringLiteral("SPLINECELL_PASSWORD"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+const QString kData = QStringLiteral(SPLINECELL_SOURCE_DIR "/calibration/data/");
+const QString kFixtures = QStringLiteral(SPLINECELL_SOURCE_DIR "/tests/data/calibration/");
+
+const QStringList kAxes {QStringLiteral("Fx"), QStringLiteral("Fy"), QStringLiteral("Fz"),
+                         QStringLiteral("Mx"), QStringLiteral("My"), QStringLiteral("Mz")};
+
+} // namespace
+
+class TstCalibrateCli : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void elementsJson()
+    {
+        const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("elements"),
+                           kData + "table_VI_v1_elements_1_2.csv", kData + "table_VIII_v1_elements_3_4.csv",
+                           kData + "table_X_v1_elements_5_6.csv", QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray elements = r.json().value(QStringLiteral("elements")).toArray();
+        QCOMPARE(elements.size(), 6);
+        for (int i = 0; i < 6; ++i) {
+            const QJsonObject e = elements.at(i).toObject();
+            QCOMPARE(e.value(QStringLiteral("element")).toInt(), i + 1);
+            for (const char *key : {"slope_V_per_N", "intercept_V", "r2", "max_deviation_pct_fs"})
+                QVERIFY2(e.value(QLatin1String(key)).isDouble(), key);
+            QVERIFY(e.value(QStringLiteral("outliers")).isArray());
+            QVERIFY(e.value(QStringLiteral("within_tolerance")).isBool());
+        }
+        const QJsonObject six = elements.at(5).toObject();
+        QCOMPARE(six.value(QStringLiteral("outliers")).toArray(), QJsonArray {11});
+        QCOMPARE(six.value(QStringLiteral("within_tolerance")).toBool(), false);
+        QCOMPARE(elements.at(0).toObject().value(QStringLiteral("within_tolerance")).toBool(), true);
+        QCOMPARE(r.json().value(QStringLiteral("failing_elements")).toArray(), QJsonArray {6});
+    }
+
+    void elementsToleranceAndStrict()
+    {
+        const QStringList base {QStringLiteral("calibrate"), QStringLiteral("elements"),
+                                kData + "table_X_v1_elements_5_6.csv"};
+        Run r = cli(
+            base
+            + QStringList {QStringLiteral("--tolerance"), QStringLiteral("6"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.json().value(QStringLiteral("failing_elements")).toArray().size(), 0);
+        r = cli(base + QStringList {QStringLiteral("--strict")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.out.contains("FAILS"));
+        r = cli(base + QStringList {QStringLiteral("--tolerance"), QStringLiteral("-1")});
+        QCOMPARE(r.exitCode, 2);
+        r = cli(base + QStringList {QStringLiteral("--exclude-outliers"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject six = r.json().value(QStringLiteral("elements")).toArray().at(1).toObject();
+        QCOMPARE(six.value(QStringLiteral("excluded")).toArray(), QJsonArray {11});
+        QVERIFY(six.value(QStringLiteral("max_deviation_pct_fs")).toDouble() < 1.0);
+    }
+
+    void elementsRefusesBadCsv_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QByteArray>("message");
+        QTest::newRow("ocr") << "bad_ocr_letter.csv"
+                             << QByteArray(
+                                    "bad_ocr_letter.csv:4: field 'element_5_V': 'O.6304' is not a number");
+        QTest::newRow("unit") << "bad_unit.csv" << QByteArray("unknown load unit 'g'");
+        QTest::newRow("duplicate") << "bad_duplicate.csv"
+                                   << QByteArray(":4: field 'load_kgf': duplicate row");
+    }
+    void elementsRefusesBadCsv()
+    {
+        QFETCH(QString, file);
+        QFETCH(QByteArray, message);
+        const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("elements"), kFixtures + file,
+                           QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY2(r.err.contains(message), r.err.constData());
+    }
+
+    void couplingJson()
+    {
+        const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("coupling"),
+                           kData + "sensor_v2_geometry.json", QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = r.json();
+        const QJsonArray m = o.value(QStringLiteral("matrix")).toArray();
+        QCOMPARE(m.size(), 6);
+        for (const QJsonValue &row : m)
+            QCOMPARE(row.toArray().size(), 6);
+        QVERIFY(std::abs(m.at(2).toArray().at(0).toDouble() - 0.8658) < 1e-3); // b = H/L
+        QVERIFY(o.value(QStringLiteral("condition_number")).toDouble() > 1.0);
+        for (const QString &key : {QStringLiteral("axis_range"), QStringLiteral("axis_resolution")}) {
+            const QJsonObject axes = o.value(key).toObject();
+            for (const QString &a : kAxes)
+                QVERIFY2(axes.value(a).toDouble() > 0.0, qPrintable(key + a));
+        }
+        QVERIFY(
+            std::abs(o.value(QStringLiteral("axis_range")).toObject().value(QStringLiteral("Fz")).toDouble()
+                     - 1283.07)
+            < 0.1);
+        QVERIFY(o.value(QStringLiteral("closed_form_a50"))
+                    .toObject()
+                    .value(QStringLiteral("max_abs_difference"))
+                    .toDouble()
+                < 1e-12);
+        // Human output too.
+        const Run h = cli(
+            {QStringLiteral("calibrate"), QStringLiteral("coupling"), kData + "sensor_v1_geometry.json"});
+        QCOMPARE(h.exitCode, 0);
+        QVERIFY(h.out.contains("condition number"));
+        const Run bad
+            = cli({QStringLiteral("calibrate"), QStringLiteral("coupling"), kFixtures + "bad_geometry.json"});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("not valid JSON"));
+    }
+
+    void checkJson()
+    {
+        const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("check"),
+                           kData + "sensor_v2_loading_set.csv", QStringLiteral("--calibration"),
+                           kData + "sensor_v2_calibration.json", QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = r.json();
+        QCOMPARE(o.value(QStringLiteral("cases")).toInt(), 60);
+        const QJsonObject err = o.value(QStringLiteral("axis_error_pct_fs")).toObject();
+        const QJsonObject cross = o.value(QStringLiteral("cross_talk_pct_fs")).toObject();
+        for (const QString &a : kAxes) {
+            QVERIFY(err.value(a).toObject().value(QStringLiteral("max")).toDouble() < 0.1);
+            QCOMPARE(cross.value(a).toObject().size(), 6);
+        }
+        const QJsonObject fitted = o.value(QStringLiteral("fitted_matrix")).toObject();
+        QVERIFY(fitted.value(QStringLiteral("possible")).toBool());
+        QCOMPARE(fitted.value(QStringLiteral("matrix")).toArray().size(), 6);
+        QVERIFY(fitted.value(QStringLiteral("relative_difference")).toDouble() < 0.01);
+
+        const Run missing = cli(
+            {QStringLiteral("calibrate"), QStringLiteral("check"), kData + "sensor_v2_loading_set.csv"});
+        QCOMPARE(missing.exitCode, 2);
+    }
+
+    void atiImportExport()
+    {
+        Run r = cli({QStringLiteral("calibrate"), QStringLiteral("import-ati"), kFixtures + "ati_ft99001.cal",
+                     QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QCOMPARE(r.json().value(QStringLiteral("serial")).toString(), QStringLiteral("FT99001"));
+        QCOMPARE(r.json().value(QStringLiteral("torque_units")).toString(), QStringLiteral("N-mm"));
+        QCOMPARE(r.json().value(QStringLiteral("matrix")).toArray().size(), 6);
+
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("v2.cal"));
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("export-ati"),
+                 kData + "sensor_v2_calibration.json", out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(QFile::exists(out));
+        QVERIFY(r.err.contains("offset")); // the note about the dropped offset
+        const QString saved = dir.filePath(QStringLiteral("imported.json"));
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("import-ati"), out, QStringLiteral("--save"),
+                 saved, QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(std::abs(
+                    r.json().value(QStringLiteral("max_si")).toObject().value(QStringLiteral("Fz")).toDouble()
+                    - 1283.07)
+                < 0.1);
+        QVERIFY(QFile::exists(saved));
+
+        r = cli(
+            {QStringLiteral("calibrate"), QStringLiteral("import-ati"), kFixtures + "bad_ati_values.cal"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("bad_ati_values.cal:18: field 'values'"), r.err.constData());
+    }
+
+    void acceptAndList()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("cell.db"));
+        Run r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db,
+                     QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QCOMPARE(r.json().value(QStringLiteral("calibrations")).toArray().size(), 0);
+        for (int i = 1; i <= 2; ++i) {
+            r = cli({QStringLiteral("calibrate"), QStringLiteral("accept"),
+                     kData + "sensor_v2_calibration.json", QStringLiteral("--db"), db,
+                     QStringLiteral("--json")});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QCOMPARE(r.json().value(QStringLiteral("version")).toInt(), i);
+            QVERIFY(r.json().value(QStringLiteral("active")).toBool());
+        }
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db,
+                 QStringLiteral("--json")});
+        const QJsonArray list = r.json().value(QStringLiteral("calibrations")).toArray();
+        QCOMPARE(list.size(), 2);
+        QVERIFY(list.at(0).toObject().value(QStringLiteral("active")).toBool());
+        QVERIFY(!list.at(1).toObject().value(QStringLiteral("active")).toBool());
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db});
+        QVERIFY(r.out.contains("thesis-v2 v2"));
+
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("accept"), kFixtures + "bad_geometry.json",
+                 QStringLiteral("--db"), db});
+        QCOMPARE(r.exitCode, 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCalibrateCli)
+#include "tst_calibratecli.moc"
