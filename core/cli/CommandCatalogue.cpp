@@ -11,6 +11,8 @@
 #include "core/cli/CalibrateImportAtiCommand.h"
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
+#include "core/cli/MeshSimCommand.h"
+#include "core/cli/SimulateProbeCommand.h"
 #include "core/cli/UserAddCommand.h"
 #include "core/cli/UserListCommand.h"
 #include "core/cli/UserPasswdCommand.h"
@@ -38,6 +40,8 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<CalibrateAcceptCommand>());
     c.push_back(std::make_unique<CalibrateListCommand>());
     c.push_back(std::make_unique<CalibrateGenerateLoadingCommand>());
+    c.push_back(std::make_unique<SimulateProbeCommand>());
+    c.push_back(std::make_unique<MeshSimCommand>());
     return c;
 }
 
