@@ -11,6 +11,7 @@
 #include "core/cli/CalibrateImportAtiCommand.h"
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
+#include "core/cli/EmulateCommand.h"
 #include "core/cli/MeshSimCommand.h"
 #include "core/cli/SimulateProbeCommand.h"
 #include "core/cli/UserAddCommand.h"
@@ -42,6 +43,7 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<CalibrateGenerateLoadingCommand>());
     c.push_back(std::make_unique<SimulateProbeCommand>());
     c.push_back(std::make_unique<MeshSimCommand>());
+    c.push_back(std::make_unique<EmulateCommand>());
     return c;
 }
 

@@ -1,0 +1,84 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "core/cell/RobotLink.h"
+#include "core/cell/SensorLink.h"
+#include "core/device/EmulatorSettings.h"
+#include "core/device/EmulatorStats.h"
+#include "core/device/FaultSpec.h"
+
+#include <QString>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+namespace sc::core::device {
+
+using calibration::Expected;
+
+/**
+ * @brief Serves the Adept controller protocol and the sensor DAQ protocol on two
+ * pseudo-terminals, backed by a cell::RobotLink and a cell::SensorLink (the simulated cell), so
+ * that the whole serial path runs without hardware. Faults are injected on a schedule
+ * (EmulatorSettings::faults) or on command (injectFault()).
+ *
+ * Each pseudo-terminal is served by its own thread (poll() on the master, timed with ppoll()
+ * against absolute deadlines, so a 1 kHz stream keeps its schedule); the backing links are
+ * called under one mutex, so they need not be thread-safe, but must not be used by anyone
+ * else while the emulator runs.
+ */
+class Emulator
+{
+public:
+    Emulator(cell::RobotLink &robot, cell::SensorLink &sensor, EmulatorSettings settings);
+    ~Emulator();
+    Emulator(const Emulator &) = delete;
+    Emulator &operator=(const Emulator &) = delete;
+
+    /// @brief Checks the settings (rate, paths), naming the field at fault.
+    static Expected<void> validate(const EmulatorSettings &settings);
+
+    /// @brief Opens the backends, creates the pseudo-terminals (and symlinks), starts serving.
+    Expected<void> start();
+    /// @brief Stops serving, closes the pseudo-terminals, removes the symlinks. Idempotent.
+    void stop();
+    bool isRunning() const { return m_running; }
+
+    /// The path a client opens: the symlink if one was asked for, else the /dev/pts device.
+    QString robotPort() const;
+    QString sensorPort() const;
+    /// The /dev/pts devices (change after a disconnect fault brings a port back).
+    QString robotPty() const;
+    QString sensorPty() const;
+
+    /// @brief Adds a fault while running (any thread); a fault without trigger hits the next unit.
+    void injectFault(const FaultSpec &spec);
+    EmulatorStats stats() const;
+    const EmulatorSettings &settings() const { return m_settings; }
+    /// @brief Receives one line per notable event (faults fired, protocol errors), from the
+    /// serving threads. Set before start().
+    void setLogger(std::function<void(const QString &)> logger) { m_logger = std::move(logger); }
+
+private:
+    struct Channel;
+
+    void runRobot();
+    void runSensor();
+    void log(const QString &line);
+
+    cell::RobotLink &m_robot;
+    cell::SensorLink &m_sensor;
+    EmulatorSettings m_settings;
+    std::function<void(const QString &)> m_logger;
+    std::unique_ptr<Channel> m_robotChannel;
+    std::unique_ptr<Channel> m_sensorChannel;
+    std::mutex m_backendMutex;
+    std::atomic<bool> m_stop {false};
+    bool m_running = false;
+    mutable std::mutex m_statsMutex;
+    EmulatorStats m_stats;
+};
+
+} // namespace sc::core::device

@@ -1,0 +1,166 @@
+#include "core/device/SerialPortIo.h"
+
+#include <QFileInfo>
+#include <QSerialPort>
+
+#include <algorithm>
+
+namespace sc::core::device {
+
+SerialPortIo::SerialPortIo(QString role, CancelToken &cancel)
+    : m_role(std::move(role))
+    , m_cancel(cancel)
+{ }
+
+SerialPortIo::~SerialPortIo()
+{
+    close();
+}
+
+Error SerialPortIo::fail(LinkFailure failure, const QString &what, const QString &detail)
+{
+    m_lastFailure = failure;
+    return calibration::makeError(QStringLiteral("%1: %2: %3").arg(m_role, what, detail),
+                                  m_settings.portName);
+}
+
+Expected<void> SerialPortIo::open(const SerialSettings &settings)
+{
+    close();
+    m_settings = settings;
+    const QString what = QStringLiteral("open");
+    if (settings.portName.isEmpty())
+        return fail(LinkFailure::OpenFailed, what, QStringLiteral("no port name given"));
+    if (settings.baudRate <= 0)
+        return fail(LinkFailure::OpenFailed, what,
+                    QStringLiteral("baud rate %1 is not positive").arg(settings.baudRate));
+    auto port = std::make_unique<QSerialPort>();
+    port->setPortName(settings.portName);
+    if (!port->open(QIODevice::ReadWrite)) {
+        const auto error = port->error();
+        const QString detail = port->errorString();
+        if (error == QSerialPort::DeviceNotFoundError
+            || (!QFileInfo::exists(settings.portName) && settings.portName.startsWith(QLatin1Char('/'))))
+            return fail(
+                LinkFailure::NotFound, what,
+                QStringLiteral("no such port (unplugged, or the emulator is not running): %1").arg(detail));
+        if (error == QSerialPort::PermissionError)
+            return fail(
+                LinkFailure::Busy, what,
+                QStringLiteral("port busy (held by another program) or not permitted: %1").arg(detail));
+        return fail(LinkFailure::OpenFailed, what, detail);
+    }
+    const bool configured = port->setBaudRate(settings.baudRate) && port->setDataBits(settings.dataBits)
+        && port->setParity(settings.parity) && port->setStopBits(settings.stopBits)
+        && port->setFlowControl(settings.flowControl);
+    if (!configured) {
+        const QString detail = port->errorString();
+        port->close();
+        return fail(LinkFailure::OpenFailed, what,
+                    QStringLiteral("cannot apply %1: %2").arg(settings.describe(), detail));
+    }
+    // Whatever the device sent before we listened is stale.
+    port->clear(QSerialPort::AllDirections);
+    m_port = std::move(port);
+    m_lastFailure = LinkFailure::None;
+    return {};
+}
+
+void SerialPortIo::close()
+{
+    if (m_port) {
+        if (m_port->isOpen())
+            m_port->close();
+        m_port.reset();
+    }
+}
+
+bool SerialPortIo::isOpen() const
+{
+    return m_port && m_port->isOpen();
+}
+
+Error SerialPortIo::portLost(const QString &what)
+{
+    const QString detail = m_port ? m_port->errorString() : QStringLiteral("port closed");
+    const int code = m_port ? static_cast<int>(m_port->error()) : 0;
+    close();
+    return fail(LinkFailure::Disconnected, what,
+                QStringLiteral("port lost (unplugged or closed by the other side; QSerialPort error %1: %2)")
+                    .arg(code)
+                    .arg(detail));
+}
+
+Expected<void> SerialPortIo::write(const QByteArray &bytes, const QString &what)
+{
+    if (!isOpen())
+        return fail(LinkFailure::NotOpen, what, QStringLiteral("port is not open"));
+    if (m_cancel.isCancelled())
+        return fail(LinkFailure::Cancelled, what, QStringLiteral("cancelled"));
+    if (m_port->write(bytes) != bytes.size())
+        return portLost(what);
+    QDeadlineTimer deadline(m_settings.writeTimeoutMs);
+    while (m_port->bytesToWrite() > 0) {
+        if (m_cancel.isCancelled())
+            return fail(LinkFailure::Cancelled, what, QStringLiteral("cancelled while writing"));
+        if (deadline.hasExpired())
+            return fail(LinkFailure::Timeout, what,
+                        QStringLiteral("%1 bytes not sent within %2 ms")
+                            .arg(m_port->bytesToWrite())
+                            .arg(m_settings.writeTimeoutMs));
+        const int slice = static_cast<int>(std::clamp<qint64>(deadline.remainingTime(), 1, kSliceMs));
+        if (!m_port->waitForBytesWritten(slice)) {
+            const auto error = m_port->error();
+            if (error != QSerialPort::NoError && error != QSerialPort::TimeoutError)
+                return portLost(what);
+            m_port->clearError();
+        }
+    }
+    return {};
+}
+
+Expected<QByteArray> SerialPortIo::takeAvailable(const QString &what)
+{
+    if (!isOpen())
+        return fail(LinkFailure::NotOpen, what, QStringLiteral("port is not open"));
+    if (!m_port->waitForReadyRead(0)) {
+        const auto error = m_port->error();
+        if (error != QSerialPort::NoError && error != QSerialPort::TimeoutError)
+            return portLost(what);
+        m_port->clearError();
+    }
+    return m_port->readAll();
+}
+
+Expected<QByteArray> SerialPortIo::waitForBytes(const QDeadlineTimer &deadline, const QString &what)
+{
+    if (!isOpen())
+        return fail(LinkFailure::NotOpen, what, QStringLiteral("port is not open"));
+    if (m_port->bytesAvailable() > 0)
+        return m_port->readAll();
+    for (;;) {
+        if (m_cancel.isCancelled())
+            return fail(LinkFailure::Cancelled, what, QStringLiteral("cancelled"));
+        const qint64 remaining = deadline.remainingTime();
+        if (remaining == 0)
+            return QByteArray();
+        const int slice
+            = static_cast<int>(remaining < 0 ? kSliceMs : std::clamp<qint64>(remaining, 1, kSliceMs));
+        if (m_port->waitForReadyRead(slice))
+            return m_port->readAll();
+        const auto error = m_port->error();
+        if (error != QSerialPort::NoError && error != QSerialPort::TimeoutError)
+            return portLost(what);
+        m_port->clearError();
+    }
+}
+
+Expected<qsizetype> SerialPortIo::discardInput(const QString &what)
+{
+    auto stale = takeAvailable(what);
+    if (!stale)
+        return stale.error();
+    return stale->size();
+}
+
+} // namespace sc::core::device

@@ -1,0 +1,393 @@
+#include "core/device/Emulator.h"
+#include "core/device/SerialRobotLink.h"
+#include "core/device/SerialSensorLink.h"
+#include "core/sim/SimulatedCell.h"
+#include "core/sim/SimulatedRobotLink.h"
+#include "core/sim/SimulatedSensorLink.h"
+
+#include <QDeadlineTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+#include <QtMath>
+
+#include <unistd.h>
+
+using namespace sc::core;
+
+namespace {
+
+/// The simulated cell behind an emulator on two real pseudo-terminals, with unique symlink
+/// names (QSerialPort's lock file is named after the basename, and tests run in parallel).
+struct Bench
+{
+    explicit Bench(device::EmulatorSettings settings = {})
+    {
+        auto created = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
+        QVERIFY(created);
+        cell = std::move(*created);
+        cell->loadPart(0);
+        robot = std::make_unique<sim::SimulatedRobotLink>(cell);
+        sensor = std::make_unique<sim::SimulatedSensorLink>(cell);
+        const QString tag = QStringLiteral("%1-%2").arg(::getpid()).arg(++s_count);
+        settings.robotLinkPath = dir.filePath(QStringLiteral("robot-") + tag);
+        settings.sensorLinkPath = dir.filePath(QStringLiteral("sensor-") + tag);
+        emulator = std::make_unique<device::Emulator>(*robot, *sensor, settings);
+        auto started = emulator->start();
+        QVERIFY2(started, started ? "" : qPrintable(started.error().toString()));
+    }
+
+    device::SerialRobotSettings robotSettings() const
+    {
+        device::SerialRobotSettings s;
+        s.serial.portName = emulator->robotPort();
+        return s;
+    }
+    device::SerialSensorSettings sensorSettings(device::SensorMode mode) const
+    {
+        device::SerialSensorSettings s;
+        s.serial.portName = emulator->sensorPort();
+        s.serial.baudRate = 921600;
+        s.mode = mode;
+        return s;
+    }
+
+    QTemporaryDir dir;
+    std::shared_ptr<sim::SimulatedCell> cell;
+    std::unique_ptr<sim::SimulatedRobotLink> robot;
+    std::unique_ptr<sim::SimulatedSensorLink> sensor;
+    std::unique_ptr<device::Emulator> emulator;
+    static inline int s_count = 0;
+};
+
+bool near(const cell::Pose &a, const cell::Pose &b, double tolM = 0.0762e-3)
+{
+    return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z) <= tolM && std::abs(a.theta - b.theta) < 1e-3;
+}
+
+} // namespace
+
+/// @brief The serial links against the emulator over real pseudo-terminals, backed by the
+/// simulated cell: where, move, gripper, home; polled and streamed samples; the worker thread;
+/// the `emulate` command as a user runs it.
+class TestSerialLinks : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void robotWhereMoveGripperHome()
+    {
+        Bench bench;
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.description().contains(bench.emulator->robotPort()));
+        auto opened = link.open();
+        QVERIFY2(opened, opened ? "" : qPrintable(opened.error().toString()));
+
+        const cell::Pose home = bench.cell->reportedPose();
+        auto where = link.where();
+        QVERIFY2(where, where ? "" : qPrintable(where.error().toString()));
+        QVERIFY(near(*where, home));
+
+        const cell::Pose target {0.401, 0.190, 0.090, qDegreesToRadians(5.0)};
+        auto reached = link.moveTo(target);
+        QVERIFY2(reached, reached ? "" : qPrintable(reached.error().toString()));
+        QVERIFY(near(*reached, target));
+        QVERIFY(near(bench.cell->reportedPose(), target));
+
+        QVERIFY(link.setGripperClosed(false));
+        QVERIFY(!bench.cell->gripperClosed());
+        QVERIFY(link.setGripperClosed(true));
+        QVERIFY(bench.cell->gripperClosed());
+
+        auto homed = link.home();
+        QVERIFY2(homed, homed ? "" : qPrintable(homed.error().toString()));
+        QVERIFY(near(*homed, bench.cell->config().robot.homePose, 1e-4));
+        QVERIFY(link.elapsedSeconds() > 0.0);
+        QCOMPARE(link.lastFailure(), device::LinkFailure::None);
+        link.close();
+        QVERIFY(!link.isOpen());
+        QCOMPARE(link.where().error().message.contains("not open"), true);
+    }
+
+    void movePollsUntilReached()
+    {
+        device::EmulatorSettings settings;
+        settings.moveDurationMs = 250; // `where` reports intermediate poses meanwhile
+        Bench bench(settings);
+        auto s = bench.robotSettings();
+        s.homePose = bench.cell->config().robot.homePose;
+        device::SerialRobotLink link(s);
+        QVERIFY(link.open());
+        const cell::Pose target {0.400, 0.180, 0.080, 0.0};
+        const quint64 before = link.polls();
+        auto reached = link.moveTo(target);
+        QVERIFY2(reached, reached ? "" : qPrintable(reached.error().toString()));
+        QVERIFY(near(*reached, target));
+        QVERIFY2(link.polls() - before > 2, "a move with motion time needs several `where` polls");
+        auto homed = link.home();
+        QVERIFY2(homed, homed ? "" : qPrintable(homed.error().toString()));
+        QVERIFY(near(*homed, *s.homePose));
+    }
+
+    void guardedMoveOverSerial()
+    {
+        Bench bench;
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        auto start = link.where();
+        QVERIFY(start);
+        cell::Pose target = *start;
+        target.z -= 0.002;
+        int calls = 0;
+        auto result = link.guardedMoveTo(target, 0.0004, qDegreesToRadians(1.0),
+                                         [&](const cell::Pose &) { return ++calls == 3; });
+        QVERIFY2(result, result ? "" : qPrintable(result.error().toString()));
+        QVERIFY(result->stopped);
+        QCOMPARE(result->steps, 3);
+        QVERIFY(std::abs(result->reached.z - (start->z - 0.0012)) < 0.0762e-3);
+    }
+
+    void sensorPolled()
+    {
+        Bench bench;
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Polled));
+        QVERIFY(link.open());
+        for (quint32 i = 1; i <= 50; ++i) {
+            auto sample = link.read();
+            QVERIFY2(sample, sample ? "" : qPrintable(sample.error().toString()));
+            QCOMPARE(sample->sequence, i);
+            QVERIFY(sample->hostTimeNs > 0);
+        }
+        const auto st = link.stats();
+        QCOMPARE(st.samples, 50u);
+        QCOMPARE(st.lost + st.corrupt + st.duplicated, 0u);
+        // The emulator counts after writing; the link may be faster.
+        QTRY_COMPARE_WITH_TIMEOUT(bench.emulator->stats().sensorUnits, 50u, 5000);
+    }
+
+    void sensorPolledCountsAreTheCells()
+    {
+        // Without noise, the counts the link reads are the counts the simulated chain makes.
+        auto created = sim::SimulatedCell::create([] {
+            sim::SimulatedCellConfig c;
+            c.sensorNoise = false;
+            return c;
+        }());
+        QVERIFY(created);
+        std::shared_ptr<sim::SimulatedCell> cellPtr = std::move(*created);
+        cellPtr->loadPart(0);
+        const auto expected = cellPtr->sample().counts;
+        sim::SimulatedRobotLink robot(cellPtr);
+        sim::SimulatedSensorLink sensor(cellPtr);
+        QTemporaryDir dir;
+        device::EmulatorSettings settings;
+        settings.sensorLinkPath = dir.filePath(QStringLiteral("counts-%1").arg(::getpid()));
+        device::Emulator emulator(robot, sensor, settings);
+        QVERIFY(emulator.start());
+        device::SerialSensorSettings s;
+        s.serial.portName = emulator.sensorPort();
+        device::SerialSensorLink link(s);
+        QVERIFY(link.open());
+        auto sample = link.read();
+        QVERIFY(sample);
+        QCOMPARE(sample->counts, expected);
+    }
+
+    void sensorStreaming()
+    {
+        device::EmulatorSettings settings;
+        settings.mode = device::SensorMode::Streaming;
+        settings.rateHz = 1000.0;
+        Bench bench(settings);
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Streaming));
+        QVERIFY(link.open());
+        auto newest = link.read();
+        QVERIFY2(newest, newest ? "" : qPrintable(newest.error().toString()));
+        std::vector<cell::RawSample> all;
+        QDeadlineTimer deadline(20000);
+        while (all.size() < 500 && !deadline.hasExpired()) {
+            auto batch = link.readAvailable(200);
+            QVERIFY2(batch, batch ? "" : qPrintable(batch.error().toString()));
+            all.insert(all.end(), batch->begin(), batch->end());
+        }
+        QVERIFY(all.size() >= 500);
+        for (std::size_t i = 1; i < all.size(); ++i)
+            QCOMPARE(all[i].sequence, all[i - 1].sequence + 1);
+        QVERIFY(all.front().sequence > newest->sequence);
+        const auto st = link.stats();
+        QCOMPARE(st.lost, 0u);
+        QCOMPARE(st.duplicated, 0u);
+        QCOMPARE(st.corrupt, 0u);
+    }
+
+    void linkOnWorkerThread()
+    {
+        // The worker creates the ports on its own thread: open, use and close all happen there.
+        Bench bench;
+        device::SerialRobotLink robot(bench.robotSettings());
+        device::SerialSensorLink sensor(bench.sensorSettings(device::SensorMode::Polled));
+        bool ok = false;
+        QString error;
+        std::unique_ptr<QThread> worker(QThread::create([&] {
+            auto r = robot.open();
+            auto s = sensor.open();
+            auto w = robot.where();
+            auto m = robot.moveTo({0.4, 0.195, 0.095, 0.0});
+            auto x = sensor.read();
+            ok = r && s && w && m && x;
+            if (!ok)
+                error = !w ? w.error().toString()
+                    : !m   ? m.error().toString()
+                    : !x   ? x.error().toString()
+                           : QStringLiteral("open");
+            robot.close();
+            sensor.close();
+        }));
+        worker->start();
+        QVERIFY(worker->wait(QDeadlineTimer(30000)));
+        QVERIFY2(ok, qPrintable(error));
+    }
+
+    void emulateCommand()
+    {
+        QTemporaryDir dir;
+        const QString robotPath = dir.filePath(QStringLiteral("cli-robot-%1").arg(::getpid()));
+        const QString sensorPath = dir.filePath(QStringLiteral("cli-sensor-%1").arg(::getpid()));
+        QProcess emulate;
+        emulate.start(QStringLiteral(SPLINECELL_CLI_PATH),
+                      {QStringLiteral("emulate"), QStringLiteral("--json"), QStringLiteral("--mode"),
+                       QStringLiteral("stream"), QStringLiteral("--rate"), QStringLiteral("500"),
+                       QStringLiteral("--robot-link"), robotPath, QStringLiteral("--sensor-link"), sensorPath,
+                       QStringLiteral("--duration-s"), QStringLiteral("120")});
+        QVERIFY(emulate.waitForStarted(10000));
+        QByteArray json;
+        QDeadlineTimer deadline(20000);
+        while (!json.trimmed().endsWith('}') && !deadline.hasExpired() && emulate.waitForReadyRead(1000))
+            json += emulate.readAllStandardOutput();
+        json += emulate.readAllStandardOutput();
+        QJsonParseError parseError;
+        const QJsonObject doc = QJsonDocument::fromJson(json, &parseError).object();
+        QVERIFY2(parseError.error == QJsonParseError::NoError, json.constData());
+        QCOMPARE(doc.value("robot_port").toString(), robotPath);
+        QCOMPARE(doc.value("sensor_port").toString(), sensorPath);
+        QCOMPARE(doc.value("mode").toString(), QString("stream"));
+        QCOMPARE(doc.value("rate_hz").toDouble(), 500.0);
+        QVERIFY(doc.value("robot_pty").toString().startsWith("/dev/pts/"));
+        QVERIFY(QFileInfo(robotPath).isSymLink());
+
+        device::SerialRobotSettings rs;
+        rs.serial.portName = robotPath;
+        device::SerialRobotLink robot(rs);
+        QVERIFY(robot.open());
+        auto where = robot.where();
+        QVERIFY2(where, where ? "" : qPrintable(where.error().toString()));
+        device::SerialSensorSettings ss;
+        ss.serial.portName = sensorPath;
+        ss.mode = device::SensorMode::Streaming;
+        device::SerialSensorLink sensor(ss);
+        QVERIFY(sensor.open());
+        auto sample = sensor.read();
+        QVERIFY2(sample, sample ? "" : qPrintable(sample.error().toString()));
+
+        emulate.terminate(); // SIGTERM: a clean stop
+        QVERIFY(emulate.waitForFinished(10000));
+        QCOMPARE(emulate.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(emulate.exitCode(), 0);
+        const QByteArray err = emulate.readAllStandardError();
+        QVERIFY2(err.contains("stopped by signal 15"), err.constData());
+        QVERIFY2(err.contains("robot commands 1"), err.constData());
+        QVERIFY(!QFileInfo::exists(robotPath) && !QFileInfo(robotPath).isSymLink());
+        // The port is gone: the link says so, naming it.
+        auto after = robot.where();
+        QVERIFY(!after);
+        QVERIFY(after.error().toString().contains(robotPath));
+    }
+
+    void emulatorRefusesBadSettings_data()
+    {
+        QTest::addColumn<double>("rate");
+        QTest::addColumn<int>("moveMs");
+        QTest::addColumn<QString>("robotPath");
+        QTest::addColumn<QString>("sensorPath");
+        QTest::addColumn<QString>("field");
+        QTest::newRow("rate zero") << 0.0 << 0 << QString() << QString() << "rate";
+        QTest::newRow("rate too high") << 1e6 << 0 << QString() << QString() << "rate";
+        QTest::newRow("negative move time") << 1000.0 << -1 << QString() << QString() << "move-ms";
+        QTest::newRow("same paths") << 1000.0 << 0 << "/tmp/x"
+                                    << "/tmp/x"
+                                    << "sensor-link";
+        QTest::newRow("missing folder") << 1000.0 << 0 << "/nonexistent-dir/r" << QString() << "";
+    }
+    void emulatorRefusesBadSettings()
+    {
+        QFETCH(double, rate);
+        QFETCH(int, moveMs);
+        QFETCH(QString, robotPath);
+        QFETCH(QString, sensorPath);
+        QFETCH(QString, field);
+        device::EmulatorSettings s;
+        s.rateHz = rate;
+        s.moveDurationMs = moveMs;
+        s.robotLinkPath = robotPath;
+        s.sensorLinkPath = sensorPath;
+        auto ok = device::Emulator::validate(s);
+        QVERIFY(!ok);
+        QCOMPARE(ok.error().field, field);
+    }
+
+    void emulatorRefusesToReplaceAFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("plain-file"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        auto created = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
+        QVERIFY(created);
+        std::shared_ptr<sim::SimulatedCell> c = std::move(*created);
+        sim::SimulatedRobotLink robot(c);
+        sim::SimulatedSensorLink sensor(c);
+        device::EmulatorSettings s;
+        s.robotLinkPath = path;
+        device::Emulator emulator(robot, sensor, s);
+        auto started = emulator.start();
+        QVERIFY(!started);
+        QVERIFY2(started.error().message.contains("not a symlink"), qPrintable(started.error().toString()));
+        QVERIFY(QFileInfo(path).isFile());
+    }
+
+    void emulateCommandRefusals_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("contains");
+        QTest::newRow("mode") << QStringList {"--mode", "fast"} << "--mode must be polled or stream";
+        QTest::newRow("rate") << QStringList {"--rate", "0"} << "--rate must be";
+        QTest::newRow("rate text") << QStringList {"--rate", "quick"} << "--rate must be";
+        QTest::newRow("duration") << QStringList {"--duration-s", "-1"} << "--duration-s must be";
+        QTest::newRow("fault") << QStringList {"--fault", "drop:robot:at=x"} << "field 'at'";
+        QTest::newRow("link folder") << QStringList {"--robot-link", "/nonexistent-dir/robot"}
+                                     << "does not exist";
+    }
+    void emulateCommandRefusals()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, contains);
+        QProcess p;
+        p.start(QStringLiteral(SPLINECELL_CLI_PATH), QStringList {QStringLiteral("emulate")} + args);
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitCode(), 2);
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(err.contains(contains), qPrintable(err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSerialLinks)
+#include "tst_seriallinks.moc"
