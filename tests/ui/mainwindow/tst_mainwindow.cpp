@@ -131,17 +131,20 @@ private Q_SLOTS:
     void windowStateIsRemembered()
     {
         QString lastId;
+        QSize wanted;
         {
             auto window = makeWindow();
             window->show();
             window->showPanel(int(window->panels().size()) - 1);
             lastId = window->currentPanel()->panelId();
-            window->resize(1000, 700);
+            // Any size the panels allow, different from the default one.
+            wanted = window->minimumSizeHint().expandedTo(QSize(1000, 700)) + QSize(37, 23);
+            window->resize(wanted);
             window->close();
         }
         auto window = makeWindow();
         QCOMPARE(window->currentPanel()->panelId(), lastId);
-        QCOMPARE(window->size(), QSize(1000, 700));
+        QCOMPARE(window->size(), wanted);
     }
 
     void screenshotsWriteOnePngPerPanel()

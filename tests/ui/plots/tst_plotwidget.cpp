@@ -1,0 +1,268 @@
+#include "ui/plots/PlotWidget.h"
+
+#include <QFile>
+#include <QImage>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using sc::ui::plots::PlotWidget;
+using sc::ui::plots::SeriesStyle;
+
+/**
+ * @brief PlotWidget offscreen: series, fixed and automatic ranges, decimation at the widget's
+ * width, reference lines, histograms, and PNG/SVG export.
+ */
+class TestPlotWidget : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void seriesAndFixedRanges();
+    void lineSeriesIsDecimatedToPlotWidth();
+    void autoRangeFollowsData();
+    void referenceLinesSpanThePlot();
+    void histogram();
+    void exportsPngAndSvg();
+    void exportToMissingFolderFails();
+
+private:
+    static QList<QPointF> noisyRamp(int count);
+};
+
+void TestPlotWidget::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+}
+
+QList<QPointF> TestPlotWidget::noisyRamp(int count)
+{
+    QList<QPointF> points;
+    for (int i = 0; i < count; ++i)
+        points << QPointF(i, 0.01 * i + std::sin(0.7 * i));
+    return points;
+}
+
+void TestPlotWidget::seriesAndFixedRanges()
+{
+    PlotWidget plot(QStringLiteral("forcePlot"));
+    QCOMPARE(plot.objectName(), QStringLiteral("forcePlot"));
+    QVERIFY(plot.findChild<QWidget *>(QStringLiteral("forcePlotView")));
+    plot.setAxisTitles(PlotWidget::axisTitle(tr("Time"), QStringLiteral("s")),
+                       PlotWidget::axisTitle(tr("Force"), QStringLiteral("N")));
+    QCOMPARE(plot.xAxisTitle(), QStringLiteral("Time (s)"));
+    QCOMPARE(plot.yAxisTitle(), QStringLiteral("Force (N)"));
+
+    QVERIFY(plot.addSeries(QStringLiteral("Fx"), SeriesStyle::Line));
+    QVERIFY(!plot.addSeries(QStringLiteral("Fx"), SeriesStyle::Scatter)); // names are unique
+    QVERIFY(plot.addSeries(QStringLiteral("points"), SeriesStyle::Scatter));
+    QCOMPARE(plot.seriesNames(), (QStringList {QStringLiteral("Fx"), QStringLiteral("points")}));
+
+    plot.setXRange(0.0, 10.0);
+    plot.setYRange(-30.0, 10.0);
+    plot.setSeriesData(QStringLiteral("Fx"), {{0, -40}, {5, 0}, {20, 30}});
+    // Fixed axes: data outside does not move them.
+    QCOMPARE(plot.xMin(), 0.0);
+    QCOMPARE(plot.xMax(), 10.0);
+    QCOMPARE(plot.yMin(), -30.0);
+    QCOMPARE(plot.yMax(), 10.0);
+    QCOMPARE(plot.seriesData(QStringLiteral("Fx")).size(), 3);
+    QCOMPARE(plot.displayedData(QStringLiteral("Fx")).size(), 3);
+
+    plot.setXRange(5.0, 1.0); // ignored
+    QCOMPARE(plot.xMax(), 10.0);
+
+    plot.removeSeries(QStringLiteral("Fx"));
+    QVERIFY(!plot.hasSeries(QStringLiteral("Fx")));
+    plot.setSeriesData(QStringLiteral("Fx"), {{1, 1}}); // unknown: ignored, no crash
+    plot.clearData();
+    QVERIFY(plot.displayedData(QStringLiteral("points")).isEmpty());
+}
+
+void TestPlotWidget::lineSeriesIsDecimatedToPlotWidth()
+{
+    PlotWidget plot(QStringLiteral("livePlot"));
+    plot.resize(700, 400);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.addSeries(QStringLiteral("Fz"), SeriesStyle::Line);
+    plot.addSeries(QStringLiteral("raw"), SeriesStyle::Scatter);
+    constexpr int kCount = 20000;
+    QList<QPointF> points = noisyRamp(kCount);
+    points[12345].setY(500.0); // one-sample spike
+    plot.setXRange(0, kCount);
+    plot.setYRange(-10, 600);
+    plot.setSeriesData(QStringLiteral("Fz"), points);
+    plot.setSeriesData(QStringLiteral("raw"), points.mid(0, 3000));
+
+    QTRY_VERIFY_WITH_TIMEOUT(plot.plotColumns() < 700, 5000); // laid out
+    const int columns = plot.plotColumns();
+    QVERIFY(columns > 100);
+    QList<QPointF> shown = plot.displayedData(QStringLiteral("Fz"));
+    QVERIFY2(shown.size() <= 2 * columns + 4, qPrintable(QString::number(shown.size())));
+    QVERIFY(shown.contains(points[12345]));
+    // Scatter series are not decimated.
+    QCOMPARE(plot.displayedData(QStringLiteral("raw")).size(), 3000);
+    QCOMPARE(plot.seriesData(QStringLiteral("Fz")).size(), kCount);
+
+    // Zooming into the x range re-decimates from the full data.
+    plot.setXRange(12000, 12100);
+    shown = plot.displayedData(QStringLiteral("Fz"));
+    QVERIFY(shown.contains(points[12050]));
+
+    // A wider widget gets more columns.
+    plot.setXRange(0, kCount);
+    plot.resize(1400, 400);
+    QTRY_VERIFY_WITH_TIMEOUT(plot.plotColumns() > columns, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(plot.displayedData(QStringLiteral("Fz")).size() > shown.size(), 5000);
+}
+
+void TestPlotWidget::autoRangeFollowsData()
+{
+    PlotWidget plot(QStringLiteral("autoPlot"));
+    plot.addSeries(QStringLiteral("s"), SeriesStyle::Line);
+    plot.setSeriesData(QStringLiteral("s"), {{0, 0}, {10, 5}});
+    QCOMPARE(plot.xMax(), 1.0); // default range, no autoscale unless asked
+    QSignalSpy spy(&plot, &PlotWidget::rangesChanged);
+    plot.setAutoRange(true);
+    QVERIFY(plot.autoRange());
+    // Data from 0 up: the margin goes above, not below zero.
+    QCOMPARE(plot.xMin(), 0.0);
+    QVERIFY(plot.xMax() > 10.0);
+    QCOMPARE(plot.yMin(), 0.0);
+    QVERIFY(plot.yMax() > 5.0);
+    plot.setSeriesData(QStringLiteral("s"), {{0, 0}, {100, -50}});
+    QVERIFY(plot.xMax() > 100.0);
+    QVERIFY(plot.yMin() < -50.0);
+    QVERIFY(spy.count() >= 2);
+    plot.setYRange(-1, 1); // fixing a range ends auto ranging
+    QVERIFY(!plot.autoRange());
+    plot.setSeriesData(QStringLiteral("s"), {{0, 0}, {1000, 9}});
+    QCOMPARE(plot.yMax(), 1.0);
+
+    // A single value still gives a usable range.
+    plot.fitRangesToData(0.0, false);
+    plot.setSeriesData(QStringLiteral("s"), {{3, 3}});
+    plot.fitRangesToData(0.0, false);
+    QVERIFY(plot.xMax() > plot.xMin());
+    QVERIFY(plot.yMax() > plot.yMin());
+}
+
+void TestPlotWidget::referenceLinesSpanThePlot()
+{
+    PlotWidget plot(QStringLiteral("refPlot"));
+    plot.setXRange(0, 10);
+    plot.setYRange(-40, 20);
+    plot.setReferenceLine(QStringLiteral("fzMin"), Qt::Horizontal, -30.0, Qt::red, tr("Fz limit"));
+    plot.setReferenceLine(QStringLiteral("edge"), Qt::Vertical, 4.0);
+    QVERIFY(plot.hasReferenceLine(QStringLiteral("fzMin")));
+    plot.addSeries(QStringLiteral("d"), SeriesStyle::Line);
+    plot.setSeriesData(QStringLiteral("d"), {{0, 50}, {1, 60}});
+    plot.fitRangesToData(0.0, false);
+    // The fit includes the reference lines so that a threshold stays in view.
+    QCOMPARE(plot.yMin(), -30.0);
+    QCOMPARE(plot.yMax(), 60.0);
+    QCOMPARE(plot.xMin(), 0.0);
+    QCOMPARE(plot.xMax(), 4.0);
+    plot.setReferenceLine(QStringLiteral("edge"), Qt::Vertical, 8.0); // moves
+    plot.fitRangesToData(0.0, false);
+    QCOMPARE(plot.xMax(), 8.0);
+    // Nice numbers round outwards to a 1-2-5 step: -30 … 60 becomes -40 … 60 in steps of 20.
+    plot.fitRangesToData(0.0, true);
+    QCOMPARE(plot.yMin(), -40.0);
+    QCOMPARE(plot.yMax(), 60.0);
+    plot.removeReferenceLine(QStringLiteral("edge"));
+    QVERIFY(!plot.hasReferenceLine(QStringLiteral("edge")));
+}
+
+void TestPlotWidget::histogram()
+{
+    PlotWidget plot(QStringLiteral("histPlot"));
+    plot.addSeries(QStringLiteral("cycle"), SeriesStyle::Histogram);
+    QVERIFY(plot.setHistogram(QStringLiteral("cycle"), {0, 1, 2}, {3, 5}).hasValue());
+    QCOMPARE(plot.displayedData(QStringLiteral("cycle")),
+             (QList<QPointF> {{0, 0}, {0, 3}, {1, 3}, {1, 0}, {1, 0}, {1, 5}, {2, 5}, {2, 0}}));
+    auto bad = plot.setHistogram(QStringLiteral("cycle"), {0, 1}, {3, 5});
+    QVERIFY(!bad.hasValue());
+    QVERIFY(bad.error().message.contains(QStringLiteral("bin edge")));
+    QCOMPARE(bad.error().field, QStringLiteral("cycle"));
+    QVERIFY(!plot.setHistogram(QStringLiteral("cycle"), {0, 2, 1}, {3, 5}).hasValue());
+    QVERIFY(!plot.setHistogram(QStringLiteral("nope"), {0, 1}, {1}).hasValue());
+    plot.addSeries(QStringLiteral("line"), SeriesStyle::Line);
+    QVERIFY(!plot.setHistogram(QStringLiteral("line"), {0, 1}, {1}).hasValue());
+    plot.fitRangesToData(0.0, false);
+    QCOMPARE(plot.yMin(), 0.0);
+    QCOMPARE(plot.yMax(), 5.0);
+}
+
+void TestPlotWidget::exportsPngAndSvg()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    PlotWidget plot(QStringLiteral("exportPlot"));
+    plot.setTitle(tr("Element 1"));
+    plot.setAxisTitles(PlotWidget::axisTitle(tr("Load"), QStringLiteral("N")),
+                       PlotWidget::axisTitle(tr("Output"), QStringLiteral("V")));
+    plot.addSeries(QStringLiteral("fit"), SeriesStyle::Line);
+    plot.addSeries(QStringLiteral("points"), SeriesStyle::Scatter);
+    plot.addSeries(QStringLiteral("outliers"), SeriesStyle::Outlier);
+    plot.setSeriesData(QStringLiteral("fit"), {{0, 0}, {100, 1}});
+    plot.setSeriesData(QStringLiteral("points"), {{10, 0.1}, {50, 0.52}, {90, 0.89}});
+    plot.setSeriesData(QStringLiteral("outliers"), {{50, 0.52}});
+    plot.setReferenceLine(QStringLiteral("zero"), Qt::Horizontal, 0.0);
+    plot.fitRangesToData();
+    plot.resize(640, 400);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+
+    const QString png = dir.filePath(QStringLiteral("plot.png"));
+    const auto pngResult = plot.exportPng(png);
+    QVERIFY2(pngResult.hasValue(), qPrintable(pngResult ? QString() : pngResult.error().toString()));
+    QImage image(png);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), plot.grab().size());
+    // Something is drawn: the picture is not a single colour.
+    const QRgb corner = image.pixel(0, 0);
+    bool varied = false;
+    for (int y = 0; y < image.height() && !varied; y += 3)
+        for (int x = 0; x < image.width() && !varied; x += 3)
+            varied = image.pixel(x, y) != corner;
+    QVERIFY(varied);
+
+    const QString svg = dir.filePath(QStringLiteral("plot.svg"));
+    const auto svgResult = plot.exportSvg(svg);
+    QVERIFY2(svgResult.hasValue(), qPrintable(svgResult ? QString() : svgResult.error().toString()));
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray text = file.readAll();
+    QVERIFY(text.size() > 1000);
+    QVERIFY(text.contains("<svg"));
+    QVERIFY(text.contains("</svg>"));
+    QVERIFY(text.contains("Element 1"));
+    QSvgRenderer renderer(svg);
+    QVERIFY(renderer.isValid());
+    QCOMPARE(renderer.viewBox().size(), plot.findChild<QWidget *>(QStringLiteral("exportPlotView"))->size());
+}
+
+void TestPlotWidget::exportToMissingFolderFails()
+{
+    QTemporaryDir dir;
+    PlotWidget plot(QStringLiteral("failPlot"));
+    plot.resize(300, 200);
+    const QString png = dir.filePath(QStringLiteral("missing/plot.png"));
+    const auto pngResult = plot.exportPng(png);
+    QVERIFY(!pngResult.hasValue());
+    QCOMPARE(pngResult.error().file, png);
+    const QString svg = dir.filePath(QStringLiteral("missing/plot.svg"));
+    const auto svgResult = plot.exportSvg(svg);
+    QVERIFY(!svgResult.hasValue());
+    QCOMPARE(svgResult.error().file, svg);
+    QVERIFY(svgResult.error().message.contains(QStringLiteral("SVG")));
+}
+
+QTEST_MAIN(TestPlotWidget)
+#include "tst_plotwidget.moc"

@@ -1,0 +1,663 @@
+#include "ui/plots/PlotWidget.h"
+
+#include "ui/plots/LineDecimator.h"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QChartView>
+#include <QFile>
+#include <QFileInfo>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPainter>
+#include <QPixmap>
+#include <QScatterSeries>
+#include <QSvgGenerator>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace sc::ui::plots {
+
+namespace {
+
+using calibration::Expected;
+using calibration::makeError;
+
+// A colour-blind friendly categorical palette (Okabe–Ito), so that series stay apart in print.
+const QColor kPalette[] = {QColor(0x00, 0x72, 0xB2), QColor(0xE6, 0x9F, 0x00), QColor(0x00, 0x9E, 0x73),
+                           QColor(0xCC, 0x79, 0xA7), QColor(0x56, 0xB4, 0xE9), QColor(0xD5, 0x5E, 0x00),
+                           QColor(0xF0, 0xE4, 0x42), QColor(0x00, 0x00, 0x00)};
+constexpr int kPaletteSize = int(sizeof(kPalette) / sizeof(kPalette[0]));
+const QColor kOutlierColor(0xD0, 0x10, 0x10);
+const QColor kReferenceColor(0x70, 0x70, 0x70);
+
+constexpr double kLineWidth = 1.5;
+constexpr double kScatterSize = 8.0;
+constexpr double kOutlierSize = 15.0;
+constexpr double kMinPointSize = 10.0;
+// Before the chart has been laid out its plot area is empty; decimate for a typical width.
+constexpr int kFallbackColumns = 640;
+
+struct SeriesEntry
+{
+    SeriesStyle style = SeriesStyle::Line;
+    QXYSeries *xy = nullptr; // Line, Scatter, Outlier
+    QAreaSeries *area = nullptr; // Histogram
+    QLineSeries *upper = nullptr; // Histogram outline
+    QLineSeries *lower = nullptr; // Histogram baseline
+    QList<QPointF> raw; // as given (histogram: the outline)
+    QList<double> edges; // histogram only
+    QList<double> counts; // histogram only
+};
+
+struct ReferenceLine
+{
+    Qt::Orientation orientation = Qt::Horizontal;
+    double value = 0.0;
+    QLineSeries *series = nullptr;
+};
+
+struct Bounds
+{
+    double x0 = std::numeric_limits<double>::infinity();
+    double x1 = -std::numeric_limits<double>::infinity();
+    double y0 = std::numeric_limits<double>::infinity();
+    double y1 = -std::numeric_limits<double>::infinity();
+
+    void addX(double x)
+    {
+        if (std::isfinite(x)) {
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+        }
+    }
+    void addY(double y)
+    {
+        if (std::isfinite(y)) {
+            y0 = std::min(y0, y);
+            y1 = std::max(y1, y);
+        }
+    }
+    void add(const QPointF &p)
+    {
+        if (std::isfinite(p.x()) && std::isfinite(p.y())) {
+            addX(p.x());
+            addY(p.y());
+        }
+    }
+    bool hasX() const { return x0 <= x1; }
+    bool hasY() const { return y0 <= y1; }
+};
+
+/// Widens an empty or zero-width span so that the axis stays usable, then adds the margin.
+void padSpan(double &lo, double &hi, double marginFraction)
+{
+    if (hi - lo <= 0.0) {
+        const double half = std::abs(lo) > 0.0 ? std::abs(lo) * 0.1 : 1.0;
+        lo -= half;
+        hi += half;
+        return;
+    }
+    const double margin = (hi - lo) * std::max(0.0, marginFraction);
+    lo -= margin;
+    hi += margin;
+}
+
+/// Rounds a span outwards to a 1-2-5 step of about six intervals, so that tick labels read well.
+int niceSpan(double &lo, double &hi)
+{
+    const double span = hi - lo;
+    if (!(span > 0.0) || !std::isfinite(span))
+        return 5;
+    const double raw = span / 6.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = magnitude;
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+        step = m * magnitude;
+        if (step >= raw)
+            break;
+    }
+    // A small tolerance keeps a bound that is already on a step where it is.
+    lo = std::floor(lo / step + 1e-9) * step;
+    hi = std::ceil(hi / step - 1e-9) * step;
+    return int(std::lround((hi - lo) / step)) + 1;
+}
+
+} // namespace
+
+struct PlotWidget::Private
+{
+    QChart *chart = nullptr;
+    QChartView *view = nullptr;
+    QValueAxis *xAxis = nullptr;
+    QValueAxis *yAxis = nullptr;
+    std::map<QString, SeriesEntry> series;
+    QStringList order;
+    std::map<QString, ReferenceLine> references;
+    bool autoRange = false;
+    int nextColour = 0;
+    int lastColumns = 0;
+
+    void attach(QAbstractSeries *s)
+    {
+        chart->addSeries(s);
+        s->attachAxis(xAxis);
+        s->attachAxis(yAxis);
+    }
+
+    void hideLegendMarker(QAbstractSeries *s)
+    {
+        for (QLegendMarker *marker : chart->legend()->markers(s))
+            marker->setVisible(false);
+    }
+
+    Bounds dataBounds() const
+    {
+        Bounds b;
+        for (const auto &[name, entry] : series) {
+            const bool visible = entry.xy ? entry.xy->isVisible() : (entry.area && entry.area->isVisible());
+            if (!visible)
+                continue;
+            for (const QPointF &p : entry.raw)
+                b.add(p);
+        }
+        for (const auto &[name, ref] : references)
+            (ref.orientation == Qt::Horizontal) ? b.addY(ref.value) : b.addX(ref.value);
+        return b;
+    }
+};
+
+PlotWidget::PlotWidget(const QString &objectName, QWidget *parent)
+    : QWidget(parent)
+    , d(std::make_unique<Private>())
+{
+    setObjectName(objectName);
+
+    d->chart = new QChart;
+    d->chart->setAnimationOptions(QChart::NoAnimation); // live data: animations only lag
+    d->chart->setBackgroundRoundness(0);
+    d->chart->setMargins(QMargins(4, 4, 4, 4));
+    d->chart->legend()->setAlignment(Qt::AlignBottom);
+
+    QFont base = font();
+    if (base.pointSizeF() < kMinPointSize)
+        base.setPointSizeF(kMinPointSize);
+    QFont titleFont = base;
+    titleFont.setBold(true);
+    titleFont.setPointSizeF(base.pointSizeF() + 1.0);
+    d->chart->setTitleFont(titleFont);
+    d->chart->legend()->setFont(base);
+
+    d->xAxis = new QValueAxis;
+    d->yAxis = new QValueAxis;
+    for (QValueAxis *axis : {d->xAxis, d->yAxis}) {
+        axis->setLabelsFont(base);
+        axis->setTitleFont(base);
+        axis->setRange(0.0, 1.0);
+    }
+    d->xAxis->setObjectName(objectName + QStringLiteral("XAxis"));
+    d->yAxis->setObjectName(objectName + QStringLiteral("YAxis"));
+    d->chart->addAxis(d->xAxis, Qt::AlignBottom);
+    d->chart->addAxis(d->yAxis, Qt::AlignLeft);
+
+    d->view = new QChartView(d->chart, this); // the view owns the chart
+    d->view->setObjectName(objectName + QStringLiteral("View"));
+    d->view->setRenderHint(QPainter::Antialiasing);
+    d->view->setMinimumSize(240, 160);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(d->view);
+
+    // The decimation width follows the plot area, which the chart lays out after a resize.
+    connect(d->chart, &QChart::plotAreaChanged, this, [this](const QRectF &) {
+        if (plotColumns() != d->lastColumns)
+            refreshAllDisplayed();
+    });
+}
+
+PlotWidget::~PlotWidget() = default;
+
+QString PlotWidget::axisTitle(const QString &quantity, const QString &unit)
+{
+    if (unit.isEmpty())
+        return quantity;
+    return quantity + QStringLiteral(" (") + unit + QLatin1Char(')');
+}
+
+void PlotWidget::setTitle(const QString &title)
+{
+    d->chart->setTitle(title);
+}
+
+QString PlotWidget::title() const
+{
+    return d->chart->title();
+}
+
+void PlotWidget::setAxisTitles(const QString &xTitle, const QString &yTitle)
+{
+    d->xAxis->setTitleText(xTitle);
+    d->yAxis->setTitleText(yTitle);
+}
+
+QString PlotWidget::xAxisTitle() const
+{
+    return d->xAxis->titleText();
+}
+
+QString PlotWidget::yAxisTitle() const
+{
+    return d->yAxis->titleText();
+}
+
+void PlotWidget::setXRange(double min, double max)
+{
+    if (!(max > min) || !std::isfinite(min) || !std::isfinite(max))
+        return;
+    d->autoRange = false;
+    applyRanges(min, max, yMin(), yMax());
+}
+
+void PlotWidget::setYRange(double min, double max)
+{
+    if (!(max > min) || !std::isfinite(min) || !std::isfinite(max))
+        return;
+    d->autoRange = false;
+    applyRanges(xMin(), xMax(), min, max);
+}
+
+double PlotWidget::xMin() const
+{
+    return d->xAxis->min();
+}
+
+double PlotWidget::xMax() const
+{
+    return d->xAxis->max();
+}
+
+double PlotWidget::yMin() const
+{
+    return d->yAxis->min();
+}
+
+double PlotWidget::yMax() const
+{
+    return d->yAxis->max();
+}
+
+void PlotWidget::setAutoRange(bool on)
+{
+    d->autoRange = on;
+    if (on)
+        fitRangesToData();
+}
+
+bool PlotWidget::autoRange() const
+{
+    return d->autoRange;
+}
+
+void PlotWidget::fitRangesToData(double marginFraction, bool niceNumbers)
+{
+    const Bounds b = d->dataBounds();
+    double x0 = xMin(), x1 = xMax(), y0 = yMin(), y1 = yMax();
+    // A margin never pushes an axis across zero when the data stays on one side of it.
+    auto keepSign = [](double dataLo, double dataHi, double &lo, double &hi) {
+        if (dataLo >= 0.0 && lo < 0.0)
+            lo = 0.0;
+        if (dataHi <= 0.0 && hi > 0.0)
+            hi = 0.0;
+    };
+    if (b.hasX()) {
+        x0 = b.x0;
+        x1 = b.x1;
+        padSpan(x0, x1, marginFraction);
+        if (b.x1 > b.x0)
+            keepSign(b.x0, b.x1, x0, x1);
+    }
+    if (b.hasY()) {
+        y0 = b.y0;
+        y1 = b.y1;
+        padSpan(y0, y1, marginFraction);
+        if (b.y1 > b.y0)
+            keepSign(b.y0, b.y1, y0, y1);
+    }
+    if (niceNumbers) {
+        d->xAxis->setTickCount(niceSpan(x0, x1));
+        d->yAxis->setTickCount(niceSpan(y0, y1));
+    }
+    applyRanges(x0, x1, y0, y1);
+}
+
+void PlotWidget::applyRanges(double x0, double x1, double y0, double y1)
+{
+    const bool xChanged = x0 != xMin() || x1 != xMax();
+    const bool yChanged = y0 != yMin() || y1 != yMax();
+    if (!xChanged && !yChanged)
+        return;
+    d->xAxis->setRange(x0, x1);
+    d->yAxis->setRange(y0, y1);
+    refreshReferenceLines();
+    if (xChanged)
+        refreshAllDisplayed(); // decimation depends on the visible x range
+    Q_EMIT rangesChanged();
+}
+
+void PlotWidget::setLegendVisible(bool visible)
+{
+    d->chart->legend()->setVisible(visible);
+}
+
+bool PlotWidget::addSeries(const QString &name, SeriesStyle style, const QColor &color)
+{
+    if (d->series.count(name) || d->references.count(name))
+        return false;
+    QColor c = color;
+    if (!c.isValid())
+        c = style == SeriesStyle::Outlier ? kOutlierColor : kPalette[d->nextColour++ % kPaletteSize];
+
+    SeriesEntry entry;
+    entry.style = style;
+    switch (style) {
+    case SeriesStyle::Line: {
+        auto *line = new QLineSeries;
+        QPen pen(c, kLineWidth);
+        pen.setCosmetic(true);
+        line->setPen(pen);
+        entry.xy = line;
+        break;
+    }
+    case SeriesStyle::Scatter: {
+        auto *scatter = new QScatterSeries;
+        scatter->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+        scatter->setMarkerSize(kScatterSize);
+        scatter->setColor(c);
+        scatter->setBorderColor(c.darker(130));
+        entry.xy = scatter;
+        break;
+    }
+    case SeriesStyle::Outlier: {
+        auto *scatter = new QScatterSeries;
+        scatter->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+        scatter->setMarkerSize(kOutlierSize);
+        QColor fill = c;
+        fill.setAlpha(50); // see-through, so that the point under the marker stays visible
+        scatter->setBrush(fill);
+        scatter->setPen(QPen(c, 2.0));
+        entry.xy = scatter;
+        break;
+    }
+    case SeriesStyle::Histogram: {
+        entry.upper = new QLineSeries;
+        entry.lower = new QLineSeries;
+        entry.area = new QAreaSeries(entry.upper, entry.lower);
+        entry.upper->setParent(entry.area);
+        entry.lower->setParent(entry.area);
+        QColor fill = c;
+        fill.setAlpha(160);
+        entry.area->setBrush(fill);
+        entry.area->setPen(QPen(c.darker(140), 1.0));
+        break;
+    }
+    }
+    QAbstractSeries *s = entry.xy ? static_cast<QAbstractSeries *>(entry.xy) : entry.area;
+    s->setName(name);
+    s->setObjectName(name);
+    d->attach(s);
+    d->series.emplace(name, entry);
+    d->order << name;
+    return true;
+}
+
+bool PlotWidget::hasSeries(const QString &name) const
+{
+    return d->series.count(name) > 0;
+}
+
+void PlotWidget::removeSeries(const QString &name)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return;
+    QAbstractSeries *s = it->second.xy ? static_cast<QAbstractSeries *>(it->second.xy) : it->second.area;
+    d->chart->removeSeries(s);
+    delete s;
+    d->series.erase(it);
+    d->order.removeAll(name);
+}
+
+QStringList PlotWidget::seriesNames() const
+{
+    return d->order;
+}
+
+void PlotWidget::setSeriesVisible(const QString &name, bool visible)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return;
+    QAbstractSeries *s = it->second.xy ? static_cast<QAbstractSeries *>(it->second.xy) : it->second.area;
+    s->setVisible(visible);
+    for (QLegendMarker *marker : d->chart->legend()->markers(s))
+        marker->setVisible(visible);
+}
+
+void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end() || it->second.style == SeriesStyle::Histogram)
+        return;
+    it->second.raw = points;
+    if (d->autoRange) {
+        const double x0 = xMin(), x1 = xMax();
+        fitRangesToData();
+        if (x0 != xMin() || x1 != xMax())
+            return; // the range change re-decimated every series already
+    }
+    refreshDisplayed(name);
+}
+
+Expected<void> PlotWidget::setHistogram(const QString &name, const QList<double> &binEdges,
+                                        const QList<double> &counts)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return makeError(QStringLiteral("no such series"), {}, 0, name);
+    if (it->second.style != SeriesStyle::Histogram)
+        return makeError(QStringLiteral("the series is not a histogram"), {}, 0, name);
+    if (!counts.isEmpty() && binEdges.size() != counts.size() + 1)
+        return makeError(
+            QStringLiteral("a histogram needs one more bin edge than counts (%1 edges, %2 counts)")
+                .arg(binEdges.size())
+                .arg(counts.size()),
+            {}, 0, name);
+    for (qsizetype i = 0; i < binEdges.size(); ++i) {
+        if (!std::isfinite(binEdges[i]) || (i > 0 && binEdges[i] < binEdges[i - 1]))
+            return makeError(QStringLiteral("bin edges must be finite and increasing (edge %1)").arg(i), {},
+                             0, name);
+    }
+    for (double c : counts)
+        if (!std::isfinite(c))
+            return makeError(QStringLiteral("bar heights must be finite"), {}, 0, name);
+
+    // Each bar drops to the baseline at its edges, so neighbouring bars stay visibly apart.
+    QList<QPointF> outline;
+    outline.reserve(counts.size() * 4);
+    for (qsizetype i = 0; i < counts.size(); ++i) {
+        outline << QPointF(binEdges[i], 0.0) << QPointF(binEdges[i], counts[i])
+                << QPointF(binEdges[i + 1], counts[i]) << QPointF(binEdges[i + 1], 0.0);
+    }
+    it->second.edges = binEdges;
+    it->second.counts = counts;
+    it->second.raw = outline;
+    it->second.upper->replace(outline);
+    if (counts.isEmpty())
+        it->second.lower->clear();
+    else
+        it->second.lower->replace({QPointF(binEdges.first(), 0.0), QPointF(binEdges.last(), 0.0)});
+    if (d->autoRange)
+        fitRangesToData();
+    return {};
+}
+
+QList<QPointF> PlotWidget::seriesData(const QString &name) const
+{
+    auto it = d->series.find(name);
+    return it == d->series.end() ? QList<QPointF> {} : it->second.raw;
+}
+
+QList<QPointF> PlotWidget::displayedData(const QString &name) const
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return {};
+    return it->second.xy ? it->second.xy->points() : it->second.upper->points();
+}
+
+void PlotWidget::clearData()
+{
+    for (auto &[name, entry] : d->series) {
+        entry.raw.clear();
+        entry.edges.clear();
+        entry.counts.clear();
+        if (entry.xy)
+            entry.xy->clear();
+        if (entry.upper) {
+            entry.upper->clear();
+            entry.lower->clear();
+        }
+    }
+}
+
+void PlotWidget::setReferenceLine(const QString &name, Qt::Orientation orientation, double value,
+                                  const QColor &color, const QString &label)
+{
+    if (d->series.count(name))
+        return;
+    auto it = d->references.find(name);
+    if (it == d->references.end()) {
+        ReferenceLine ref;
+        ref.series = new QLineSeries;
+        ref.series->setObjectName(name);
+        d->attach(ref.series);
+        it = d->references.emplace(name, ref).first;
+    }
+    ReferenceLine &ref = it->second;
+    ref.orientation = orientation;
+    ref.value = value;
+    QPen pen(color.isValid() ? color : kReferenceColor, 1.5, Qt::DashLine);
+    pen.setCosmetic(true);
+    ref.series->setPen(pen);
+    ref.series->setName(label.isEmpty() ? name : label);
+    if (label.isEmpty())
+        d->hideLegendMarker(ref.series);
+    else
+        for (QLegendMarker *marker : d->chart->legend()->markers(ref.series))
+            marker->setVisible(true);
+    if (d->autoRange)
+        fitRangesToData();
+    refreshReferenceLines();
+}
+
+void PlotWidget::removeReferenceLine(const QString &name)
+{
+    auto it = d->references.find(name);
+    if (it == d->references.end())
+        return;
+    d->chart->removeSeries(it->second.series);
+    delete it->second.series;
+    d->references.erase(it);
+}
+
+bool PlotWidget::hasReferenceLine(const QString &name) const
+{
+    return d->references.count(name) > 0;
+}
+
+void PlotWidget::refreshReferenceLines()
+{
+    for (auto &[name, ref] : d->references) {
+        if (ref.orientation == Qt::Horizontal)
+            ref.series->replace({QPointF(xMin(), ref.value), QPointF(xMax(), ref.value)});
+        else
+            ref.series->replace({QPointF(ref.value, yMin()), QPointF(ref.value, yMax())});
+    }
+}
+
+int PlotWidget::plotColumns() const
+{
+    const int width = int(std::floor(d->chart->plotArea().width()));
+    return width >= 2 ? width : kFallbackColumns;
+}
+
+void PlotWidget::refreshDisplayed(const QString &name)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end() || !it->second.xy)
+        return;
+    SeriesEntry &entry = it->second;
+    if (entry.style == SeriesStyle::Line)
+        entry.xy->replace(LineDecimator::minMax(entry.raw, xMin(), xMax(), plotColumns()));
+    else
+        entry.xy->replace(entry.raw);
+}
+
+void PlotWidget::refreshAllDisplayed()
+{
+    d->lastColumns = plotColumns();
+    for (const auto &[name, entry] : d->series)
+        if (entry.style == SeriesStyle::Line)
+            refreshDisplayed(name);
+}
+
+void PlotWidget::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    // plotAreaChanged re-decimates once the chart has laid itself out for the new size.
+}
+
+Expected<void> PlotWidget::exportPng(const QString &path)
+{
+    const QPixmap pixmap = grab();
+    if (pixmap.isNull())
+        return makeError(QStringLiteral("the plot could not be drawn"), path);
+    if (!pixmap.save(path, "PNG"))
+        return makeError(QStringLiteral("cannot write the PNG file"), path);
+    return {};
+}
+
+Expected<void> PlotWidget::exportSvg(const QString &path)
+{
+    {
+        // QSvgGenerator reports no write errors; probe the file first so that a bad folder says so.
+        QFile probe(path);
+        if (!probe.open(QIODevice::WriteOnly | QIODevice::Truncate))
+            return makeError(QStringLiteral("cannot write the SVG file: %1").arg(probe.errorString()), path);
+    }
+    const QSize size = d->view->size().isEmpty() ? QSize(800, 500) : d->view->size();
+    QSvgGenerator generator;
+    generator.setFileName(path);
+    generator.setSize(size);
+    generator.setViewBox(QRect(QPoint(0, 0), size));
+    generator.setTitle(title().isEmpty() ? objectName() : title());
+    generator.setDescription(QStringLiteral("SplineCell plot %1").arg(objectName()));
+    QPainter painter;
+    if (!painter.begin(&generator))
+        return makeError(QStringLiteral("cannot start drawing the SVG file"), path);
+    painter.setRenderHint(QPainter::Antialiasing);
+    d->chart->scene()->render(&painter, QRectF(QPointF(0, 0), size),
+                              d->view->mapToScene(d->view->viewport()->rect()).boundingRect());
+    painter.end();
+    if (QFileInfo(path).size() <= 0)
+        return makeError(QStringLiteral("the SVG file is empty"), path);
+    return {};
+}
+
+} // namespace sc::ui::plots

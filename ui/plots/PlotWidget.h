@@ -1,0 +1,118 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "ui/plots/SeriesStyle.h"
+
+#include <QColor>
+#include <QList>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+#include <memory>
+
+namespace sc::ui::plots {
+
+/**
+ * @brief SplineCell's chart: a thin wrapper that keeps Qt Charts behind our own API, so that
+ * panels never include Qt Charts and the backend can be replaced.
+ *
+ * Named series (line, scatter, outlier markers, histogram bars), fixed axis ranges (auto
+ * ranging only when asked), axis titles with units, horizontal and vertical reference lines,
+ * min/max decimation of line series to the pixel columns (LineDecimator) and export to PNG and
+ * SVG. Updating data replaces the points of the existing series (QXYSeries::replace), which is
+ * what live plots at 20–60 Hz need.
+ */
+class PlotWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    /// @brief A plot named @p objectName (the chart view inside is `<objectName>View`).
+    explicit PlotWidget(const QString &objectName, QWidget *parent = nullptr);
+    ~PlotWidget() override;
+
+    /// @brief "quantity (unit)", the form every axis title takes.
+    static QString axisTitle(const QString &quantity, const QString &unit);
+
+    /// @brief The title drawn above the plot area (empty: none).
+    void setTitle(const QString &title);
+    QString title() const;
+    /// @brief Axis titles; use axisTitle() so that the unit is shown.
+    void setAxisTitles(const QString &xTitle, const QString &yTitle);
+    QString xAxisTitle() const;
+    QString yAxisTitle() const;
+
+    /// @brief Fixes the x range (switches auto ranging off). Ignored when @p max <= @p min.
+    void setXRange(double min, double max);
+    /// @brief Fixes the y range (switches auto ranging off). Ignored when @p max <= @p min.
+    void setYRange(double min, double max);
+    double xMin() const;
+    double xMax() const;
+    double yMin() const;
+    double yMax() const;
+    /// @brief When on, every data update refits both ranges to the data (off by default).
+    void setAutoRange(bool on);
+    bool autoRange() const;
+    /// @brief Fits both ranges to the data and reference lines once, with a relative margin;
+    /// with @p niceNumbers the bounds are rounded outwards to a 1-2-5 tick step.
+    void fitRangesToData(double marginFraction = 0.05, bool niceNumbers = true);
+
+    void setLegendVisible(bool visible);
+
+    /// @brief Adds an empty series; false when @p name exists already. An invalid @p color
+    /// picks the next colour of the palette (outliers default to red).
+    bool addSeries(const QString &name, SeriesStyle style, const QColor &color = {});
+    bool hasSeries(const QString &name) const;
+    void removeSeries(const QString &name);
+    QStringList seriesNames() const;
+    /// @brief Shows or hides a series (and its legend entry).
+    void setSeriesVisible(const QString &name, bool visible);
+
+    /// @brief Replaces the points of series @p name (Line, Scatter or Outlier); line series
+    /// are decimated to the current plot width. Unknown names are ignored.
+    void setSeriesData(const QString &name, const QList<QPointF> &points);
+    /// @brief Replaces the bars of histogram series @p name: bar i spans
+    /// [binEdges[i], binEdges[i+1]] with height counts[i]. Fails on mismatched sizes,
+    /// decreasing edges or a series that is not a histogram.
+    calibration::Expected<void> setHistogram(const QString &name, const QList<double> &binEdges,
+                                             const QList<double> &counts);
+    /// @brief The points last given to the series (before decimation).
+    QList<QPointF> seriesData(const QString &name) const;
+    /// @brief The points the chart holds now (after decimation).
+    QList<QPointF> displayedData(const QString &name) const;
+    /// @brief Empties every series (the series and reference lines stay).
+    void clearData();
+
+    /// @brief Adds or moves a reference line: Qt::Horizontal draws y = @p value, Qt::Vertical
+    /// draws x = @p value, across the whole plot area. A non-empty @p label shows in the legend.
+    void setReferenceLine(const QString &name, Qt::Orientation orientation, double value,
+                          const QColor &color = {}, const QString &label = {});
+    void removeReferenceLine(const QString &name);
+    bool hasReferenceLine(const QString &name) const;
+
+    /// @brief Pixel columns of the plot area (the decimation width).
+    int plotColumns() const;
+
+    /// @brief Writes the widget as it is drawn (QWidget::grab) to a PNG file.
+    calibration::Expected<void> exportPng(const QString &path);
+    /// @brief Writes the chart as vector graphics (QSvgGenerator) to an SVG file.
+    calibration::Expected<void> exportSvg(const QString &path);
+
+Q_SIGNALS:
+    /// @brief The axis ranges changed (by a set, a fit or auto ranging).
+    void rangesChanged();
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
+private:
+    struct Private;
+    void refreshDisplayed(const QString &name);
+    void refreshAllDisplayed();
+    void refreshReferenceLines();
+    void applyRanges(double x0, double x1, double y0, double y1);
+
+    std::unique_ptr<Private> d;
+};
+
+} // namespace sc::ui::plots
