@@ -16,6 +16,8 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 
+#include <algorithm>
+
 namespace sc::ui {
 
 namespace {
@@ -36,8 +38,12 @@ MainWindow::MainWindow(const AppContext &context, std::vector<Panel *> panels, Q
     auto *central = new QWidget(this);
     m_navigation = new QListWidget(central);
     m_navigation->setObjectName(QStringLiteral("navigation"));
-    m_navigation->setMaximumWidth(220);
+    // Wide enough for the longest panel title, so no entry is cut off.
+    int titleWidth = 0;
+    for (const Panel *panel : m_panels)
+        titleWidth = std::max(titleWidth, m_navigation->fontMetrics().horizontalAdvance(panel->title()));
     m_navigation->setIconSize(QSize(24, 24));
+    m_navigation->setFixedWidth(titleWidth + m_navigation->iconSize().width() + 40);
     m_stack = new QStackedWidget(central);
     m_stack->setObjectName(QStringLiteral("panelStack"));
     for (Panel *panel : m_panels) {

@@ -1,4 +1,9 @@
+#include "calibration/AtiCalibrationFile.h"
+#include "calibration/ElementCsvReader.h"
 #include "calibration/Expected.h"
+#include "calibration/LoadingSetReader.h"
+#include "calibration/SensorGeometry.h"
+#include "core/learning/TuningProfileJson.h"
 #include "core/storage/Database.h"
 
 #include <QCryptographicHash>
@@ -43,6 +48,27 @@ std::map<QString, Reader> readers()
         if (db)
             return std::nullopt;
         return db.error();
+    };
+    // Every other reader answers Expected<T>; the error is all the corpus needs.
+    const auto errorOf = [](const auto &result) -> std::optional<Error> {
+        if (result)
+            return std::nullopt;
+        return result.error();
+    };
+    r[QStringLiteral("calibration-csv")] = [errorOf](const QString &path) {
+        return errorOf(sc::calibration::ElementCsvReader::readFile(path));
+    };
+    r[QStringLiteral("ati-cal")] = [errorOf](const QString &path) {
+        return errorOf(sc::calibration::AtiCalibrationFile::readFile(path));
+    };
+    r[QStringLiteral("geometry")] = [errorOf](const QString &path) {
+        return errorOf(sc::calibration::SensorGeometry::fromJsonFile(path));
+    };
+    r[QStringLiteral("loading-set")] = [errorOf](const QString &path) {
+        return errorOf(sc::calibration::LoadingSetReader::readFile(path));
+    };
+    r[QStringLiteral("profile")] = [errorOf](const QString &path) {
+        return errorOf(sc::core::learning::TuningProfileJson::read(path));
     };
     return r;
 }
