@@ -68,15 +68,25 @@ Expected<Session> AccountStore::startupSession() const
     return *any ? Session::anonymousOperator() : Session::accessControlDisabled();
 }
 
-Expected<int> AccountStore::adminCount() const
+Expected<Account> AccountStore::accountForChange(const QString &name, AdminAfter adminAfter,
+                                                 Removal removal) const
 {
-    QSqlDatabase db = m_db.connection();
-    QSqlQuery q(db);
-    q.prepare(QStringLiteral("SELECT COUNT(*) FROM users WHERE level = ?"));
-    q.addBindValue(toString(AccessLevel::Admin));
-    if (!q.exec() || !q.next())
-        return sqlError(QStringLiteral("cannot read accounts"), q, db);
-    return q.value(0).toInt();
+    auto accounts = list();
+    if (!accounts)
+        return accounts.error();
+    const auto it
+        = std::find_if(accounts->begin(), accounts->end(), [&](const Account &a) { return a.name == name; });
+    if (it == accounts->end())
+        return makeError(QStringLiteral("no account named '%1'").arg(name), {}, 0, QStringLiteral("name"));
+    if (it->level == AccessLevel::Admin && adminAfter == AdminAfter::No) {
+        const auto admins = std::count_if(accounts->begin(), accounts->end(),
+                                          [](const Account &a) { return a.level == AccessLevel::Admin; });
+        // Removing the very last account is allowed: access control is then off again.
+        const bool lastAccount = removal == Removal::Yes && accounts->size() == 1;
+        if (admins <= 1 && !lastAccount)
+            return makeError(QStringLiteral("'%1' is the last admin; make another admin first").arg(name));
+    }
+    return *it;
 }
 
 Expected<QList<Account>> AccountStore::list() const
@@ -146,21 +156,10 @@ Expected<void> AccountStore::remove(const Session &by, const QString &name)
 {
     if (auto ok = by.require(Permission::ManageAccounts); !ok)
         return ok;
-    auto accounts = list();
-    if (!accounts)
-        return accounts.error();
-    const auto it
-        = std::find_if(accounts->begin(), accounts->end(), [&](const Account &a) { return a.name == name; });
-    if (it == accounts->end())
-        return makeError(QStringLiteral("no account named '%1'").arg(name), {}, 0, QStringLiteral("name"));
-    if (it->level == AccessLevel::Admin) {
-        auto admins = adminCount();
-        if (!admins)
-            return admins.error();
-        if (*admins <= 1 && accounts->size() > 1)
-            return makeError(QStringLiteral("'%1' is the last admin; make another admin first").arg(name));
-    }
-    const AccessLevel level = it->level;
+    auto account = accountForChange(name, AdminAfter::No, Removal::Yes);
+    if (!account)
+        return account.error();
+    const AccessLevel level = account->level;
     return m_db.transaction([&](QSqlDatabase &db) -> Expected<void> {
         QSqlQuery q(db);
         q.prepare(QStringLiteral("DELETE FROM users WHERE name = ?"));
@@ -180,21 +179,11 @@ Expected<void> AccountStore::setLevel(const Session &by, const QString &name, Ac
 {
     if (auto ok = by.require(Permission::ManageAccounts); !ok)
         return ok;
-    auto accounts = list();
-    if (!accounts)
-        return accounts.error();
-    const auto it
-        = std::find_if(accounts->begin(), accounts->end(), [&](const Account &a) { return a.name == name; });
-    if (it == accounts->end())
-        return makeError(QStringLiteral("no account named '%1'").arg(name), {}, 0, QStringLiteral("name"));
-    if (it->level == AccessLevel::Admin && level != AccessLevel::Admin) {
-        auto admins = adminCount();
-        if (!admins)
-            return admins.error();
-        if (*admins <= 1)
-            return makeError(QStringLiteral("'%1' is the last admin; make another admin first").arg(name));
-    }
-    const AccessLevel before = it->level;
+    auto account
+        = accountForChange(name, level == AccessLevel::Admin ? AdminAfter::Yes : AdminAfter::No, Removal::No);
+    if (!account)
+        return account.error();
+    const AccessLevel before = account->level;
     return m_db.transaction([&](QSqlDatabase &db) -> Expected<void> {
         QSqlQuery q(db);
         q.prepare(QStringLiteral("UPDATE users SET level = ? WHERE name = ?"));

@@ -52,8 +52,14 @@ public:
     calibration::Expected<Session> login(const QString &name, const QString &password);
 
 private:
+    enum class AdminAfter { No, Yes };
+    enum class Removal { No, Yes };
+
     QDateTime now() const;
-    calibration::Expected<int> adminCount() const;
+    /// The account @p name, or an error when it does not exist or when the change would leave
+    /// accounts without an admin.
+    calibration::Expected<Account> accountForChange(const QString &name, AdminAfter adminAfter,
+                                                    Removal removal) const;
 
     storage::Database &m_db;
     Clock m_clock;

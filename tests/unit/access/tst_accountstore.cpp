@@ -186,6 +186,16 @@ private Q_SLOTS:
         QVERIFY(!m_store->remove(admin(), QStringLiteral("op")));
     }
 
+    void removingTheOnlyAccountSwitchesAccessControlOff()
+    {
+        QVERIFY(m_store->add(Session::accessControlDisabled(), QStringLiteral("root"), AccessLevel::Admin,
+                             QStringLiteral("password1")));
+        QVERIFY(!m_store->setLevel(admin(), QStringLiteral("root"),
+                                   AccessLevel::Operator)); // nobody could manage
+        QVERIFY(m_store->remove(admin(), QStringLiteral("root")));
+        QVERIFY(m_store->startupSession()->accessControlOff);
+    }
+
     void ownPasswordOnly()
     {
         QVERIFY(m_store->add(Session::accessControlDisabled(), QStringLiteral("root"), AccessLevel::Admin,
