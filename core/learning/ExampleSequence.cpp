@@ -25,9 +25,12 @@ std::vector<SequenceStep> ExampleSequence::extract(std::span<const MoveRecord> m
     for (const MoveRecord &r : moves) {
         const StateKey key = r.stateBefore.key();
         if (auto it = at.find(key); it != at.end()) {
-            for (std::size_t i = it->second; i < path.size(); ++i)
+            // A loop back to an earlier state: drop the steps since then. Copy the index first,
+            // because the loop below erases the entry `it` points to.
+            const std::size_t loopStart = it->second;
+            for (std::size_t i = loopStart; i < path.size(); ++i)
                 at.erase(path[i].step.state);
-            path.resize(it->second);
+            path.resize(loopStart);
         }
         at.emplace(key, path.size());
         path.push_back({SequenceStep {key, r.move, r.eBefore}, carriedTask(r.outcome)});
