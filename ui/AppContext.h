@@ -8,6 +8,9 @@ class Database;
 namespace sc::core::access {
 class AccessControl;
 }
+namespace sc::core::session {
+class CellSession;
+}
 
 namespace sc::ui {
 
@@ -20,6 +23,7 @@ struct AppContext
     core::storage::Database *database = nullptr;
     QString databasePath;
     core::access::AccessControl *access = nullptr; ///< the GUI's session; may be null in tests
+    core::session::CellSession *cell = nullptr; ///< the cell worker's handle; may be null in tests
 };
 
 } // namespace sc::ui

@@ -2,6 +2,7 @@
 
 #include "core/cell/Pose.h"
 
+#include <QMetaType>
 #include <QString>
 
 #include <cstdint>
@@ -77,3 +78,5 @@ struct Move
 };
 
 } // namespace sc::core::learning
+
+Q_DECLARE_METATYPE(sc::core::learning::Move)

@@ -5,6 +5,7 @@
 #include "core/learning/Move.h"
 #include "core/learning/State.h"
 
+#include <QMetaType>
 #include <QString>
 
 #include <cstdint>
@@ -50,3 +51,5 @@ struct MoveRecord
 };
 
 } // namespace sc::core::learning
+
+Q_DECLARE_METATYPE(sc::core::learning::MoveRecord)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QMetaType>
 #include <QString>
 
 #include <cstdint>
@@ -27,3 +28,5 @@ QString taskPhaseName(TaskPhase phase);
 std::optional<TaskPhase> taskPhaseFromName(const QString &name);
 
 } // namespace sc::core::learning
+
+Q_DECLARE_METATYPE(sc::core::learning::TaskPhase)

@@ -8,6 +8,8 @@
 #include <QSaveFile>
 #include <QSet>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 namespace sc::core::learning {
@@ -91,8 +93,20 @@ public:
     int integer(const QString &key)
     {
         const double d = number(key);
-        if (!failed() && d != static_cast<double>(static_cast<long long>(d)))
+        if (failed())
+            return 0;
+        // Range first: converting an out-of-range double to an integer is undefined behaviour.
+        if (!std::isfinite(d) || d < static_cast<double>(std::numeric_limits<int>::min())
+            || d > static_cast<double>(std::numeric_limits<int>::max())) {
+            fail(field(key), QStringLiteral("must be a whole number between %1 and %2")
+                                 .arg(std::numeric_limits<int>::min())
+                                 .arg(std::numeric_limits<int>::max()));
+            return 0;
+        }
+        if (d != std::trunc(d)) {
             fail(field(key), QStringLiteral("must be a whole number"));
+            return 0;
+        }
         return static_cast<int>(d);
     }
     QString string(const QString &key)

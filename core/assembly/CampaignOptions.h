@@ -1,0 +1,26 @@
+#pragma once
+
+#include "core/learning/TuningProfile.h"
+#include "core/sim/SimulatedCell.h"
+
+#include <QString>
+
+#include <cstdint>
+
+namespace sc::core::assembly {
+
+/**
+ * @brief A run of N simulated assemblies (the `learn` command, what-if learning, benchmarks).
+ */
+struct CampaignOptions
+{
+    int assemblies = 200;
+    std::uint64_t seed = 1; ///< seed of the parts' initial errors (same seed = same parts)
+    QString strategy = QStringLiteral("learned"); ///< "learned" or "fixed"
+    QString part = QStringLiteral("spline"); ///< "spline" or "plain"
+    bool fresh = false; ///< start from an empty experience database
+    learning::TuningProfile profile;
+    sim::SimulatedCellConfig cell; ///< part and seed are set from the fields above
+};
+
+} // namespace sc::core::assembly
