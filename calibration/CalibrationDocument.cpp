@@ -1,5 +1,6 @@
 #include "calibration/CalibrationDocument.h"
 
+#include "calibration/JsonFile.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -318,17 +319,10 @@ Expected<CalibrationDocument> CalibrationDocument::fromJson(const QJsonObject &o
 
 Expected<CalibrationDocument> CalibrationDocument::loadFile(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return makeError(QStringLiteral("cannot read: ") + file.errorString(), path);
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &pe);
-    if (pe.error != QJsonParseError::NoError)
-        return makeError(
-            QStringLiteral("is not valid JSON (%1 at offset %2)").arg(pe.errorString()).arg(pe.offset), path);
-    if (!doc.isObject())
-        return makeError(QStringLiteral("is not a JSON object"), path);
-    return fromJson(doc.object(), path);
+    auto object = JsonFile::readObject(path);
+    if (!object)
+        return object.error();
+    return fromJson(*object, path);
 }
 
 Expected<void> CalibrationDocument::saveFile(const QString &path) const

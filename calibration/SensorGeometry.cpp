@@ -1,5 +1,6 @@
 #include "calibration/SensorGeometry.h"
 
+#include "calibration/JsonFile.h"
 #include "calibration/Units.h"
 
 #include <QFile>
@@ -137,17 +138,10 @@ double SensorGeometry::impliedRodAngleRad() const
 
 Expected<SensorGeometry> SensorGeometry::fromJsonFile(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return makeError(QStringLiteral("cannot read: ") + file.errorString(), path);
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &pe);
-    if (pe.error != QJsonParseError::NoError)
-        return makeError(
-            QStringLiteral("is not valid JSON (%1 at offset %2)").arg(pe.errorString()).arg(pe.offset), path);
-    if (!doc.isObject())
-        return makeError(QStringLiteral("is not a JSON object"), path);
-    return fromJson(doc.object(), path);
+    auto object = JsonFile::readObject(path);
+    if (!object)
+        return object.error();
+    return fromJson(*object, path);
 }
 
 Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QString &source)

@@ -1,6 +1,22 @@
 # Desktop integration and the Debian package: `cpack -G DEB` in the build folder.
 install(FILES io.github.splinecell.SplineCell.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES io.github.splinecell.SplineCell.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+# Manual pages (written by hand from the programs' --help), compressed at build time as Debian
+# policy wants them: gzip -9n stores no name and no time stamp, so the package is reproducible.
+find_program(SPLINECELL_GZIP gzip REQUIRED)
+set(_splinecell_man_gz)
+foreach(_page splinecell.1 splinecell-cli.1)
+  set(_copy ${CMAKE_CURRENT_BINARY_DIR}/man/${_page})
+  add_custom_command(OUTPUT ${_copy}.gz
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/man/${_page} ${_copy}
+    COMMAND ${SPLINECELL_GZIP} -9nf ${_copy}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/man/${_page}
+    COMMENT "Compressing the manual page ${_page}"
+    VERBATIM)
+  list(APPEND _splinecell_man_gz ${_copy}.gz)
+endforeach()
+add_custom_target(splinecell_man ALL DEPENDS ${_splinecell_man_gz})
+install(FILES ${_splinecell_man_gz} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/splinecell RENAME copyright)
 
 set(CPACK_PACKAGE_NAME "splinecell")

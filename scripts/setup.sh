@@ -12,7 +12,7 @@ PACKAGES=(
   libeigen3-dev libbenchmark-dev
   socat sqlite3
   fonts-dejavu-core
-  dpkg-dev file desktop-file-utils appstream
+  dpkg-dev file desktop-file-utils appstream groff-base man-db
 )
 
 missing=()

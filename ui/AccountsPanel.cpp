@@ -1,6 +1,7 @@
 #include "ui/AccountsPanel.h"
 
 #include "core/access/AccessControl.h"
+#include "ui/LockedReasonLabel.h"
 
 #include <QComboBox>
 #include <QEventLoop>
@@ -56,6 +57,11 @@ AccountsPanel::AccountsPanel(const AppContext &context, QWidget *parent)
     m_message = new QLabel(this);
     m_message->setObjectName(QStringLiteral("accountsMessage"));
     m_message->setWordWrap(true);
+    m_lock = new LockedReasonLabel(Permission::ManageAccounts, this);
+    m_lock->setObjectName(QStringLiteral("accountsLockedReason"));
+    for (QWidget *w :
+         std::initializer_list<QWidget *> {m_name, m_level, m_password, m_add, m_remove, m_setLevel})
+        m_lock->addControl(w);
 
     auto *form = new QFormLayout;
     form->addRow(tr("Name:"), m_name);
@@ -71,6 +77,7 @@ AccountsPanel::AccountsPanel(const AppContext &context, QWidget *parent)
     layout->addWidget(m_table, 1);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    layout->addWidget(m_lock);
     layout->addWidget(m_message);
 
     if (auto *access = m_context.access) {
@@ -109,10 +116,7 @@ QString AccountsPanel::selectedName() const
 void AccountsPanel::setSession(const core::access::Session &session)
 {
     m_session = session;
-    const bool allowed = session.allows(Permission::ManageAccounts);
-    for (QWidget *w :
-         std::initializer_list<QWidget *> {m_name, m_level, m_password, m_add, m_remove, m_setLevel})
-        w->setEnabled(allowed);
+    m_lock->setSession(session); // enables or locks the account controls, says why
     updateBanner();
     if (session.accessControlOff) // the first account must be an admin
         m_level->setCurrentIndex(m_level->findData(int(AccessLevel::Admin)));
@@ -127,9 +131,7 @@ void AccountsPanel::updateBanner()
                              "calibrations, profiles and the experience database. Add the first account "
                              "(it must be an admin) to switch access control on."));
     } else if (!m_session.allows(Permission::ManageAccounts)) {
-        m_banner->setText(
-            tr("Managing accounts needs the admin level. %1. Log in as an admin (File → Log in).")
-                .arg(m_session.describe()));
+        m_banner->setText(tr("%1. The accounts are shown read-only.").arg(m_session.describe()));
     } else {
         m_banner->setText(tr("%1. Changes are written to the audit log.").arg(m_session.describe()));
     }

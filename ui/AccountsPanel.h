@@ -12,6 +12,8 @@ class QTableWidget;
 
 namespace sc::ui {
 
+class LockedReasonLabel;
+
 /**
  * @brief Accounts (admin): list, add, remove, change level. On a fresh install it says plainly
  * that access control is off and offers to add the first (admin) account.
@@ -47,6 +49,7 @@ private:
     QPushButton *m_remove = nullptr;
     QPushButton *m_setLevel = nullptr;
     QLabel *m_message = nullptr;
+    LockedReasonLabel *m_lock = nullptr; ///< why the account controls are locked
 };
 
 } // namespace sc::ui

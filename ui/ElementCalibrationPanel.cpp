@@ -7,6 +7,7 @@
 #include "core/access/AccountStore.h"
 #include "ui/CalibrationDataDirectory.h"
 #include "ui/CalibrationPointsModel.h"
+#include "ui/LockedReasonLabel.h"
 #include "ui/plots/PlotWidget.h"
 
 #include <QApplication>
@@ -30,6 +31,7 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QTableWidget>
+#include <QThread>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -96,9 +98,43 @@ ElementCalibrationPanel::ElementCalibrationPanel(const AppContext &context, QWid
     buildUi();
     connect(m_model, &CalibrationPointsModel::pointsEdited, this, &ElementCalibrationPanel::onPointsEdited);
     showElement();
+    // Until the main window gives a session, lock as the database implies (no accounts: access
+    // control is off; accounts: nobody is logged in, an operator).
+    if (m_context.database) {
+        auto startup = core::access::AccountStore(*m_context.database).startupSession();
+        m_acceptLock->setSession(startup ? startup.value() : core::access::Session::anonymousOperator());
+    }
+    updateAcceptButton();
 }
 
-ElementCalibrationPanel::~ElementCalibrationPanel() = default;
+ElementCalibrationPanel::~ElementCalibrationPanel()
+{
+    // A store in progress finishes (it is one short transaction); its result is dropped.
+    if (m_acceptThread) {
+        m_acceptThread->disconnect(this);
+        m_acceptThread->wait();
+        delete m_acceptThread;
+    }
+}
+
+void ElementCalibrationPanel::setSession(const core::access::Session &session)
+{
+    m_session = session;
+    m_acceptLock->setSession(session);
+    updateAcceptButton();
+}
+
+void ElementCalibrationPanel::updateAcceptButton()
+{
+    m_accept->setEnabled(m_context.database != nullptr && m_acceptLock->allowed() && !m_acceptThread);
+    m_accept->setText(m_acceptThread ? tr("Storing…") : tr("Accept calibration"));
+    if (!m_context.database)
+        m_accept->setToolTip(tr("No database is open"));
+    else if (!m_acceptLock->allowed())
+        m_accept->setToolTip(m_acceptLock->text());
+    else
+        m_accept->setToolTip(tr("Store the six element fits as a new calibration version"));
+}
 
 QIcon ElementCalibrationPanel::icon() const
 {
@@ -305,9 +341,8 @@ void ElementCalibrationPanel::buildUi()
     m_notes->setObjectName(QStringLiteral("notesEdit"));
     m_accept = new QPushButton(tr("Accept calibration"), acceptBox);
     m_accept->setObjectName(QStringLiteral("acceptButton"));
-    m_accept->setEnabled(m_context.database != nullptr);
-    m_accept->setToolTip(m_context.database ? tr("Store the six element fits as a new calibration version")
-                                            : tr("No database is open"));
+    m_acceptLock = new LockedReasonLabel(core::access::Permission::AcceptCalibration, acceptBox);
+    m_acceptLock->setObjectName(QStringLiteral("acceptLockedReason"));
     connect(m_accept, &QPushButton::clicked, this, &ElementCalibrationPanel::confirmAndAccept);
     auto *exportButton = new QPushButton(tr("Export charts…"), acceptBox);
     exportButton->setObjectName(QStringLiteral("exportChartsButton"));
@@ -327,6 +362,7 @@ void ElementCalibrationPanel::buildUi()
     acceptButtons->addWidget(m_accept);
     acceptButtons->addWidget(exportButton);
     acceptForm->addRow(acceptButtons);
+    acceptForm->addRow(m_acceptLock);
 
     auto *right = new QWidget(this);
     auto *rightLayout = new QVBoxLayout(right);
@@ -673,10 +709,12 @@ void ElementCalibrationPanel::updateSummary()
     }
 }
 
-Expected<core::storage::StoredCalibrationInfo> ElementCalibrationPanel::acceptCalibration()
+Expected<void> ElementCalibrationPanel::acceptCalibration()
 {
     if (!m_context.database)
         return makeError(tr("no database is open"));
+    if (m_acceptThread)
+        return makeError(tr("a calibration is still being stored"));
     const QString serial = m_serial->text().trimmed();
     if (serial.isEmpty())
         return makeError(tr("enter the sensor serial"), {}, 0, tr("Sensor serial"));
@@ -713,24 +751,65 @@ Expected<core::storage::StoredCalibrationInfo> ElementCalibrationPanel::acceptCa
         doc.notes = doc.notes.isEmpty()
             ? tr("points from %1").arg(m_set.sourceFile)
             : doc.notes + QStringLiteral(" — ") + tr("points from %1").arg(m_set.sourceFile);
-    // Who accepts: the session the main window gave, else what the database implies (no
-    // accounts: access control is off; accounts: an anonymous operator, whom core refuses).
-    core::access::Session session;
-    if (m_session) {
-        session = *m_session;
-    } else {
-        auto startup = core::access::AccountStore(*m_context.database).startupSession();
-        if (!startup)
-            return startup.error();
-        session = startup.value();
+    // The write runs on a worker thread with its own connection (see the class comment). Who
+    // accepts: the session the main window gave, else what the database implies (no accounts:
+    // access control is off; accounts: an anonymous operator, whom core refuses).
+    const std::optional<core::access::Session> session = m_session;
+    const QString path
+        = m_context.databasePath.isEmpty() ? m_context.database->path() : m_context.databasePath;
+    auto result = std::make_shared<std::optional<Expected<core::storage::StoredCalibrationInfo>>>();
+    m_acceptResult = result;
+    m_acceptThread = QThread::create([doc, session, path, result] {
+        core::storage::Database::Options options;
+        options.create = false;
+        auto db = core::storage::Database::open(path, options);
+        if (!db) {
+            result->emplace(db.error());
+            return;
+        }
+        core::access::Session by;
+        if (session) {
+            by = *session;
+        } else {
+            auto startup = core::access::AccountStore(**db).startupSession();
+            if (!startup) {
+                result->emplace(startup.error());
+                return;
+            }
+            by = startup.value();
+        }
+        core::storage::CalibrationStore store(**db);
+        result->emplace(store.accept(doc, by));
+    });
+    m_acceptThread->setObjectName(QStringLiteral("calibration-accept"));
+    connect(m_acceptThread, &QThread::finished, this, &ElementCalibrationPanel::acceptFinished);
+    m_acceptThread->start();
+    updateAcceptButton();
+    return {};
+}
+
+void ElementCalibrationPanel::acceptFinished()
+{
+    m_acceptThread->wait();
+    delete m_acceptThread;
+    m_acceptThread = nullptr;
+    const auto result = std::move(m_acceptResult);
+    updateAcceptButton();
+    if (!result || !result->has_value()) {
+        showError(tr("Not accepted: the store ended without a result"));
+        Q_EMIT calibrationAcceptFailed(tr("the store ended without a result"));
+        return;
     }
-    core::storage::CalibrationStore store(*m_context.database);
-    auto stored = store.accept(doc, session);
-    if (!stored)
-        return stored.error();
+    const auto &stored = **result;
+    if (!stored) {
+        showError(tr("Not accepted: %1").arg(stored.error().toString()));
+        Q_EMIT calibrationAcceptFailed(stored.error().toString());
+        return;
+    }
+    clearError();
     Q_EMIT calibrationAccepted(stored->id, stored->version);
-    Q_EMIT statusMessage(tr("Calibration %1 version %2 stored and active").arg(serial).arg(stored->version));
-    return stored;
+    Q_EMIT statusMessage(
+        tr("Calibration %1 version %2 stored and active").arg(stored->sensorSerial).arg(stored->version));
 }
 
 Expected<QStringList> ElementCalibrationPanel::exportCharts(const QString &basePath)
@@ -787,11 +866,8 @@ void ElementCalibrationPanel::confirmAndAccept()
         if (answer != QMessageBox::Yes)
             return;
     }
-    auto stored = acceptCalibration();
-    if (!stored)
-        showError(tr("Not accepted: %1").arg(stored.error().toString()));
-    else
-        clearError();
+    if (auto started = acceptCalibration(); !started)
+        showError(tr("Not accepted: %1").arg(started.error().toString()));
 }
 
 void ElementCalibrationPanel::pasteFromClipboard()

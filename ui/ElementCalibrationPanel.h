@@ -11,6 +11,7 @@
 #include <QStringList>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,7 @@ class QLineEdit;
 class QPushButton;
 class QTableView;
 class QTableWidget;
+class QThread;
 
 namespace sc::ui::plots {
 class PlotWidget;
@@ -30,6 +32,7 @@ class PlotWidget;
 namespace sc::ui {
 
 class CalibrationPointsModel;
+class LockedReasonLabel;
 
 /**
  * @brief Per-element calibration of the wrist sensor's strain-gauge rods (thesis App. E): the
@@ -37,10 +40,14 @@ class CalibrationPointsModel;
  * non-linearity judged against a tolerance, and acceptance into the database.
  *
  * Every edit (a cell, a pasted block, a ticked-off row, the tolerance) refits at once; the fit
- * is microseconds for a dozen points, so it runs on the GUI thread. Accepting writes one small
- * transaction (a document of a few kilobytes) through the GUI thread's database connection —
- * also on the GUI thread, because that connection must not be used from another thread and
- * the write takes milliseconds.
+ * is microseconds for a dozen points, so it runs on the GUI thread. Accepting checks the input
+ * on the GUI thread and then writes on a worker thread with its own database connection (a
+ * connection belongs to the thread that opened it; the GUI thread's is for short reads), so the
+ * panel stays responsive however long the database takes — a busy writer, a slow disk, a large
+ * document; the result arrives as calibrationAccepted() or calibrationAcceptFailed().
+ *
+ * The Accept button is locked below the technician level, with the reason shown next to it
+ * (LockedReasonLabel); core refuses such an acceptance again.
  */
 class ElementCalibrationPanel : public Panel
 {
@@ -74,9 +81,13 @@ public:
     /// @brief The message shown for the last refused input (empty when none).
     QString errorText() const;
 
-    /// @brief Stores the six element fits as the next calibration version of the serial typed
-    /// in (CalibrationStore::accept). Needs a database and a fit for every element.
-    calibration::Expected<core::storage::StoredCalibrationInfo> acceptCalibration();
+    /// @brief Starts storing the six element fits as the next calibration version of the serial
+    /// typed in (CalibrationStore::accept, on a worker thread). Returns at once: an error when the
+    /// input is incomplete (no database, no serial, a missing fit) or a store is still running;
+    /// otherwise the outcome comes as calibrationAccepted() or calibrationAcceptFailed().
+    calibration::Expected<void> acceptCalibration();
+    /// @brief True while a calibration is being stored.
+    bool isAccepting() const { return m_acceptThread != nullptr; }
     /// @brief Writes both charts: `<basePath>-points.{png,svg}` and `<basePath>-residuals.{png,svg}`.
     calibration::Expected<QStringList> exportCharts(const QString &basePath);
 
@@ -84,13 +95,15 @@ public:
 
     /// @brief Who is logged in; acceptance is checked against it in core. Without one, the
     /// panel uses "access control off" when the database has no accounts, else an operator.
-    void setSession(const core::access::Session &session) override { m_session = session; }
+    void setSession(const core::access::Session &session) override;
 
 Q_SIGNALS:
     /// @brief The fits were recomputed (after a load, an edit or an option change).
     void refitted();
     /// @brief A calibration was stored.
     void calibrationAccepted(qint64 id, int version);
+    /// @brief Storing a calibration failed (refused by core or by the database).
+    void calibrationAcceptFailed(const QString &message);
 
 private:
     void buildUi();
@@ -107,6 +120,8 @@ private:
     void chooseCsvFiles();
     void chooseExportPath();
     void confirmAndAccept();
+    void acceptFinished();
+    void updateAcceptButton();
     void pasteFromClipboard();
     void copyToClipboard();
     calibration::ElementSeries *currentSeries();
@@ -138,6 +153,11 @@ private:
     QLineEdit *m_notes = nullptr;
     QComboBox *m_geometrySelector = nullptr;
     QPushButton *m_accept = nullptr;
+    LockedReasonLabel *m_acceptLock = nullptr;
+    QThread *m_acceptThread = nullptr; ///< the store in progress, or nullptr
+    /// What the worker thread hands back (read after it finished).
+    std::shared_ptr<std::optional<calibration::Expected<core::storage::StoredCalibrationInfo>>>
+        m_acceptResult;
     std::map<QString, QLabel *> m_stats;
 };
 

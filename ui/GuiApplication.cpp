@@ -7,6 +7,8 @@
 #include "ui/PanelCatalogue.h"
 #include "ui/ScreenshotRenderer.h"
 
+#include "core/session/CellSession.h"
+
 #include "splinecell/Version.h"
 
 #include <QApplication>
@@ -125,6 +127,13 @@ int runWithParser(const QStringList &arguments)
 
     core::access::AccessControl access(context.databasePath);
     context.access = &access;
+
+    // The cell worker on its own thread, on the simulated cell by default (DESIGN.md). It opens
+    // its own connection to the same database file.
+    core::session::CellSession::Options cellOptions;
+    cellOptions.databasePath = context.databasePath;
+    core::session::CellSession cell(cellOptions);
+    context.cell = &cell;
 
     int code = kExitOk;
     {

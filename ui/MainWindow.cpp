@@ -5,10 +5,12 @@
 
 #include "core/access/AccessControl.h"
 
+#include "core/session/CellSession.h"
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QHBoxLayout>
+
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -122,6 +124,23 @@ void MainWindow::buildMenus()
 
     m_cellMenu = menuBar()->addMenu(tr("&Cell"));
     m_cellMenu->setObjectName(QStringLiteral("menuCell"));
+    if (core::session::CellSession *cell = m_context.cell) {
+        QAction *stop = m_cellMenu->addAction(tr("&Stop batch"), cell, &core::session::CellSession::stop);
+        stop->setObjectName(QStringLiteral("actionStop"));
+        QAction *eStop
+            = m_cellMenu->addAction(tr("&Emergency stop"), cell, &core::session::CellSession::emergencyStop);
+        eStop->setObjectName(QStringLiteral("actionEmergencyStop"));
+        eStop->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+        QAction *reset = m_cellMenu->addAction(tr("&Reset after a stop or fault"), cell,
+                                               &core::session::CellSession::reset);
+        reset->setObjectName(QStringLiteral("actionReset"));
+        connect(cell, &core::session::CellSession::stateChanged, this,
+                [this](core::session::CellState state, const QString &detail) {
+                    setCellState(detail.isEmpty()
+                                     ? core::session::cellStateName(state)
+                                     : core::session::cellStateName(state) + QStringLiteral(" — ") + detail);
+                });
+    }
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("menuView"));

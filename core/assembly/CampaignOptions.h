@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/access/Session.h"
 #include "core/learning/TuningProfile.h"
 #include "core/sim/SimulatedCell.h"
 
@@ -18,7 +19,9 @@ struct CampaignOptions
     std::uint64_t seed = 1; ///< seed of the parts' initial errors (same seed = same parts)
     QString strategy = QStringLiteral("learned"); ///< "learned" or "fixed"
     QString part = QStringLiteral("spline"); ///< "spline" or "plain"
-    bool fresh = false; ///< start from an empty experience database
+    bool fresh = false; ///< start from an empty experience database (needs the engineer level)
+    /// Who runs it: a fresh start resets the stored experience, which core refuses below engineer.
+    access::Session session = access::Session::anonymousOperator();
     learning::TuningProfile profile;
     sim::SimulatedCellConfig cell; ///< part and seed are set from the fields above
 };

@@ -12,7 +12,17 @@
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
 #include "core/cli/EmulateCommand.h"
+#include "core/cli/LearnCommand.h"
 #include "core/cli/MeshSimCommand.h"
+#include "core/cli/ProfileActivateCommand.h"
+#include "core/cli/ProfileDiffCommand.h"
+#include "core/cli/ProfileListCommand.h"
+#include "core/cli/ProfileProposeCommand.h"
+#include "core/cli/ProfileSaveCommand.h"
+#include "core/cli/ProfileShowCommand.h"
+#include "core/cli/ProfileValidateCommand.h"
+#include "core/cli/ProfileWhatifCommand.h"
+#include "core/cli/ReplayCommand.h"
 #include "core/cli/SimulateProbeCommand.h"
 #include "core/cli/UserAddCommand.h"
 #include "core/cli/UserListCommand.h"
@@ -42,8 +52,18 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<CalibrateListCommand>());
     c.push_back(std::make_unique<CalibrateGenerateLoadingCommand>());
     c.push_back(std::make_unique<SimulateProbeCommand>());
+    c.push_back(std::make_unique<LearnCommand>());
     c.push_back(std::make_unique<MeshSimCommand>());
     c.push_back(std::make_unique<EmulateCommand>());
+    c.push_back(std::make_unique<ProfileListCommand>());
+    c.push_back(std::make_unique<ProfileShowCommand>());
+    c.push_back(std::make_unique<ProfileValidateCommand>());
+    c.push_back(std::make_unique<ProfileDiffCommand>());
+    c.push_back(std::make_unique<ProfileProposeCommand>());
+    c.push_back(std::make_unique<ProfileActivateCommand>());
+    c.push_back(std::make_unique<ProfileSaveCommand>());
+    c.push_back(std::make_unique<ReplayCommand>());
+    c.push_back(std::make_unique<ProfileWhatifCommand>());
     return c;
 }
 

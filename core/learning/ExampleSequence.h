@@ -42,7 +42,10 @@ struct ExampleSequence
      *    the move made at the later visit is kept (it is the one that led on);
      * 2. only moves that carried the task are kept (succeeded corrections, E fell; progressing
      *    approach and insertion moves); failed tries are where E was higher.
-     * The result visits each state at most once.
+     * A loop made only of progressing insertion steps (InsertZ) through one state is a free
+     * run: that state is stored with the guarded free insertion (§5.7) instead, the one command
+     * that makes the whole run; so is an insertion step from a quiet insertion state. The
+     * result visits each state at most once.
      */
     static std::vector<SequenceStep> extract(std::span<const MoveRecord> moves);
 };

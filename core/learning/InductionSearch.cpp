@@ -76,14 +76,22 @@ std::vector<Move> InductionSearch::searchTree(const State &state) const
         return out;
     }
     const Dominant d = dominantComponent(state, m_weights);
-    const Move primary = m_profile.corrective.forReading(d.axis, d.sign);
+    Move primary = m_profile.corrective.forReading(d.axis, d.sign);
+    // A moment about X or Y means opposite things on the hole's face (the rim pushes the shaft
+    // up on the side of the offset) and inside the hole (the PCD's lateral spring, acting below
+    // the sensor, turns Fy into +Mx and Fx into −My), whereas a lateral force always points the
+    // way not to go. So when the moment's own force is present too, the force decides.
+    if (d.axis == kMx && state.level(kFy) != 0)
+        primary = m_profile.corrective.forReading(kFy, signOf(state.level(kFy)));
+    else if (d.axis == kMy && state.level(kFx) != 0)
+        primary = m_profile.corrective.forReading(kFx, signOf(state.level(kFx)));
     const auto wc = [&](int axis) { return m_weights.weightedComponent(state.level(axis)); };
 
     // The corrective translation along one lateral axis, from the stronger of its two witnesses.
     const auto lateral = [&](bool alongX) {
         const int force = alongX ? kFx : kFy;
         const int moment = alongX ? kMy : kMx;
-        const int witness = wc(force) >= wc(moment) ? force : moment;
+        const int witness = state.level(force) != 0 || wc(force) >= wc(moment) ? force : moment;
         const int sign = signOf(state.level(witness));
         if (sign != 0) {
             const Move m = m_profile.corrective.forReading(witness, sign);
@@ -101,7 +109,7 @@ std::vector<Move> InductionSearch::searchTree(const State &state) const
     }
 
     Move rotate(m_profile.rotation.positiveFirst ? MoveKind::PlusTheta : MoveKind::MinusTheta);
-    if (primary.isRotation()) {
+    if (primary.isRotation() && (d.axis == kMz || state.level(kMz) == 0)) {
         rotate = primary;
     } else if (state.level(kMz) != 0
                && m_profile.corrective.forReading(kMz, signOf(state.level(kMz))).isRotation()) {
@@ -120,6 +128,8 @@ std::vector<Move> InductionSearch::searchTree(const State &state) const
             pushUnique(out, sized(primary, size));
     }
     if (primary.isRotation()) {
+        // Fz's rotation has a default sign only (§5.6 "say in the clockwise direction"); Mz,
+        // when present, says which way the teeth are off.
         branch(rotate);
         branch(translate);
     } else {

@@ -28,7 +28,10 @@ namespace sc::core::learning {
  * 2. which sign — the corrective sign first, then the opposite;
  * 3. which size — the profile's searchSizes in order (default 1, then 2 increments).
  * The translate branch uses the lateral axis (X or Y) with the larger weighted evidence
- * (Fx and My for X, Fy and Mx for Y) and its corrective sign; after both kinds, the other lateral
+ * (Fx and My for X, Fy and Mx for Y) and its corrective sign, the force's whenever the force
+ * is not at level 0 (a moment about X or Y has opposite senses on the hole's face and inside
+ * the hole, a lateral force does not); likewise a dominant Mx or My whose force is present
+ * takes the force's corrective move; after both kinds, the other lateral
  * axis is tried the same way (sign, then size). A quiet state (all levels 0) has nothing to
  * correct: its only candidate is one insertion step.
  *

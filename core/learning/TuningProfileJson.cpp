@@ -1,5 +1,6 @@
 #include "core/learning/TuningProfileJson.h"
 
+#include "calibration/JsonFile.h"
 #include "core/learning/TuningProfileValidator.h"
 
 #include <QFile>
@@ -98,9 +99,10 @@ public:
         // Range first: converting an out-of-range double to an integer is undefined behaviour.
         if (!std::isfinite(d) || d < static_cast<double>(std::numeric_limits<int>::min())
             || d > static_cast<double>(std::numeric_limits<int>::max())) {
-            fail(field(key), QStringLiteral("must be a whole number between %1 and %2")
-                                 .arg(std::numeric_limits<int>::min())
-                                 .arg(std::numeric_limits<int>::max()));
+            fail(field(key),
+                 QStringLiteral("must be a whole number between %1 and %2")
+                     .arg(std::numeric_limits<int>::min())
+                     .arg(std::numeric_limits<int>::max()));
             return 0;
         }
         if (d != std::trunc(d)) {
@@ -379,19 +381,10 @@ Expected<TuningProfile> TuningProfileJson::fromJson(const QJsonObject &object, c
 
 Expected<TuningProfile> TuningProfileJson::read(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return makeError(QStringLiteral("cannot be read: ") + file.errorString(), path);
-    const QByteArray bytes = file.readAll();
-    QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
-    if (parseError.error != QJsonParseError::NoError) {
-        const int line = static_cast<int>(bytes.left(parseError.offset).count('\n')) + 1;
-        return makeError(QStringLiteral("is not valid JSON: ") + parseError.errorString(), path, line);
-    }
-    if (!doc.isObject())
-        return makeError(QStringLiteral("must hold one JSON object"), path, 1);
-    return fromJson(doc.object(), path);
+    auto object = calibration::JsonFile::readObject(path);
+    if (!object)
+        return object.error();
+    return fromJson(*object, path);
 }
 
 Expected<void> TuningProfileJson::write(const QString &path, const TuningProfile &profile)

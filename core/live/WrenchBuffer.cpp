@@ -6,8 +6,7 @@ namespace sc::core::live {
 
 WrenchBuffer::WrenchBuffer(std::size_t capacity)
     : m_ring(std::max<std::size_t>(capacity, 1))
-{
-}
+{ }
 
 void WrenchBuffer::push(std::span<const WrenchSample> samples)
 {

@@ -98,6 +98,7 @@ Q_SIGNALS:
 private:
     std::shared_ptr<live::WrenchBuffer> m_wrenches;
     std::shared_ptr<device::CancelToken> m_eStop;
+    std::shared_ptr<device::CancelToken> m_stop;
     QThread *m_thread = nullptr;
     CellWorker *m_worker = nullptr; ///< lives on m_thread; deleted there
     CellState m_state = CellState::Disconnected;

@@ -1,5 +1,7 @@
 #include "core/storage/ExperienceStore.h"
 
+#include "core/access/AuditLog.h"
+
 #include "core/learning/ExampleSequence.h"
 #include "core/learning/ExperienceCsv.h"
 
@@ -327,8 +329,11 @@ Expected<ExperienceStore::Persisted> ExperienceStore::persistAssembly(AssemblyRe
     if (auto ok = prepare(); !ok)
         return ok.error();
 
-    const std::vector<SequenceStep> example
-        = record.success ? ExampleSequence::extract(record.moves) : std::vector<SequenceStep> {};
+    // Only the learning strategy's successes become examples: the fixed rule is the baseline
+    // learning is measured against, so it must not teach the learner on the same parts.
+    const std::vector<SequenceStep> example = record.success && record.strategy == QLatin1String("learned")
+        ? ExampleSequence::extract(record.moves)
+        : std::vector<SequenceStep> {};
     Persisted out;
     const QString path = m_db.path();
     const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
@@ -572,8 +577,10 @@ Expected<void> ExperienceStore::exportCsv(const QString &path)
 }
 
 Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportMode mode,
-                                                 ExperienceBase *base)
+                                                 const access::Session &session, ExperienceBase *base)
 {
+    if (auto allowed = session.require(access::Permission::ManageExperience); !allowed)
+        return allowed.error();
     auto read = ExperienceCsv::read(csvPath);
     if (!read)
         return read.error();
@@ -609,6 +616,16 @@ Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportM
         }
         if (auto ok = upsertStates(s.upsertStates, states, QVariant(), 0, path); !ok)
             return ok;
+        auto audit = access::AuditLog::append(
+            db, session, QStringLiteral("experience.import"), path,
+            mode == ImportMode::Replace ? QStringLiteral("stored examples replaced")
+                                        : QStringLiteral("stored examples kept"),
+            QStringLiteral("%1 examples from %2 (%3)")
+                .arg(read->size())
+                .arg(csvPath,
+                     mode == ImportMode::Replace ? QStringLiteral("replace") : QStringLiteral("append")));
+        if (!audit)
+            return audit.error();
         return insertMoveNames(s.insertMoveName, codes, path);
     });
     if (!result)
@@ -620,8 +637,10 @@ Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportM
     return read->size();
 }
 
-Expected<void> ExperienceStore::reset(ExperienceBase *base)
+Expected<void> ExperienceStore::reset(const access::Session &session, ExperienceBase *base)
 {
+    if (auto allowed = session.require(access::Permission::ManageExperience); !allowed)
+        return allowed.error();
     const QString path = m_db.path();
     auto result = m_db.transaction([&](QSqlDatabase &db) -> Expected<void> {
         QSqlQuery q(db);
@@ -630,6 +649,10 @@ Expected<void> ExperienceStore::reset(ExperienceBase *base)
             if (!q.exec(QString::fromLatin1(sql)))
                 return makeError(sqlError(q, QStringLiteral("cannot reset the experience")), path);
         }
+        auto audit = access::AuditLog::append(db, session, QStringLiteral("experience.reset"), path,
+                                              QStringLiteral("experience database"), QStringLiteral("empty"));
+        if (!audit)
+            return audit.error();
         return {};
     });
     if (!result)

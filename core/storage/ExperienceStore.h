@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/Expected.h"
+#include "core/access/Session.h"
 #include "core/learning/AssemblyRecord.h"
 #include "core/learning/ExperienceBase.h"
 #include "core/storage/Database.h"
@@ -64,14 +65,16 @@ public:
     calibration::Expected<void> exportCsv(const QString &path);
 
     enum class ImportMode { Replace, Append };
-    /// Reads an ExperienceCsv file and stores its examples (Replace: instead of the stored ones)
-    /// in one transaction; then reloads @p base (when given). Returns the number of examples read.
+    /// Reads an ExperienceCsv file (engineer level, audited) and stores its examples (Replace: instead of the
+    /// stored ones) in one transaction; then reloads @p base (when given). Returns the number of examples
+    /// read.
     calibration::Expected<std::size_t> importCsv(const QString &path, ImportMode mode,
+                                                 const access::Session &session,
                                                  learning::ExperienceBase *base);
 
-    /// Forgets the experience — examples and visited states — in one transaction; the assembly
-    /// history stays. Resets @p base (when given) after the commit.
-    calibration::Expected<void> reset(learning::ExperienceBase *base);
+    /// Forgets the experience (engineer level, audited) — examples and visited states — in one transaction;
+    /// the assembly history stays. Resets @p base (when given) after the commit.
+    calibration::Expected<void> reset(const access::Session &session, learning::ExperienceBase *base);
 
 private:
     calibration::Expected<void> prepare();

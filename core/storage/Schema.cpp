@@ -1,6 +1,8 @@
 #include "core/storage/Schema.h"
 
 #include "core/access/AccessSchema.h"
+#include "core/live/TareStore.h"
+#include "core/profiles/ProfileStore.h"
 #include "core/storage/CalibrationStore.h"
 #include "core/storage/ExperienceStore.h"
 
@@ -21,6 +23,8 @@ std::vector<Migration> buildMigrations()
     m.push_back(CalibrationStore::migration());
     m.push_back(ExperienceStore::migration());
     m.push_back(access::AccessSchema::migration());
+    m.push_back(profiles::ProfileStore::migration());
+    m.push_back(live::TareStore::migration()); // 6 "live": keep after 5 (profiles)
 
     return m;
 }

@@ -96,7 +96,8 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(find<QLabel>("statusAccess")->text(),
                                   QStringLiteral("Operator (not logged in)"), kWaitMs);
         QVERIFY(!find<QPushButton>("accountAdd")->isEnabled()); // operators cannot manage accounts
-        QVERIFY(find<QLabel>("accountsBanner")->text().contains(QStringLiteral("needs the admin level")));
+        QVERIFY(
+            find<QLabel>("accountsLockedReason")->text().contains(QStringLiteral("needs the admin level")));
         QVERIFY(find<QAction>("actionLogin")->isEnabled());
     }
 

@@ -372,13 +372,26 @@ void TestElementCalibrationPanel::acceptStoresVersions()
     panel.findChild<QLineEdit *>(QStringLiteral("sensorSerialEdit"))->setText(QStringLiteral("WS-V2-TEST"));
     panel.findChild<QLineEdit *>(QStringLiteral("technicianEdit"))->setText(QStringLiteral("tech"));
     QSignalSpy accepted(&panel, &ElementCalibrationPanel::calibrationAccepted);
+    QSignalSpy failed(&panel, &ElementCalibrationPanel::calibrationAcceptFailed);
+    auto *acceptButton = panel.findChild<QPushButton *>(QStringLiteral("acceptButton"));
+    QVERIFY(acceptButton->isEnabled());
+    // The write runs on a worker thread: the call returns at once, the button waits for it and a
+    // second acceptance is refused until the first one has finished.
     auto first = panel.acceptCalibration();
     QVERIFY2(first.hasValue(), qPrintable(first ? QString() : first.error().toString()));
-    QCOMPARE(first->version, 1);
-    auto second = panel.acceptCalibration();
-    QVERIFY(second.hasValue());
-    QCOMPARE(second->version, 2);
-    QCOMPARE(accepted.count(), 2);
+    QVERIFY(panel.isAccepting());
+    QVERIFY(!acceptButton->isEnabled());
+    auto meanwhile = panel.acceptCalibration();
+    QVERIFY(!meanwhile.hasValue());
+    QVERIFY(meanwhile.error().message.contains(QStringLiteral("still being stored")));
+    QTRY_COMPARE_WITH_TIMEOUT(accepted.count(), 1, 20000);
+    QCOMPARE(accepted.at(0).at(1).toInt(), 1);
+    QVERIFY(!panel.isAccepting());
+    QVERIFY(acceptButton->isEnabled());
+    QVERIFY(panel.acceptCalibration().hasValue());
+    QTRY_COMPARE_WITH_TIMEOUT(accepted.count(), 2, 20000);
+    QCOMPARE(accepted.at(1).at(1).toInt(), 2);
+    QCOMPARE(failed.count(), 0);
 
     core::storage::CalibrationStore store(*db.value());
     auto list = store.list(QStringLiteral("WS-V2-TEST"));

@@ -7,6 +7,8 @@
 #include <QJsonDocument>
 #include <QTest>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 using namespace sc::calibration;

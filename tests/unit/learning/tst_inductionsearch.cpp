@@ -6,8 +6,6 @@
 
 using namespace sc::core::learning;
 
-Q_DECLARE_METATYPE(sc::core::learning::Move)
-
 namespace {
 
 State state(std::initializer_list<int> levels)

@@ -320,13 +320,22 @@ private Q_SLOTS:
         const State chamfer = st(TaskPhase::FineMotion, {1, 0, -1, 0, 0, 0});
         const auto best = base.lookup(chamfer.key());
 
+        // An operator may not reset or import (engineer level, enforced in core): nothing changes.
+        const auto refusedReset = store.reset(sc::core::access::Session::anonymousOperator(), &base);
+        QVERIFY(!refusedReset);
+        QVERIFY(refusedReset.error().message.contains(QStringLiteral("engineer")));
+        QVERIFY(!store.importCsv(csv, ExperienceStore::ImportMode::Replace,
+                                 sc::core::access::Session::anonymousOperator(), &base));
+        QVERIFY(!base.isEmpty());
+
         // Reset forgets the experience but keeps the history.
-        QVERIFY(store.reset(&base));
+        QVERIFY(store.reset(sc::core::access::Session::accessControlDisabled(), &base));
         QVERIFY(base.isEmpty());
         QCOMPARE(counts(**db), (QList<qint64> {3, 15, 0, 0, 0}));
 
         // Replace brings it back (as imported examples, without their assemblies).
-        auto n = store.importCsv(csv, ExperienceStore::ImportMode::Replace, &base);
+        auto n = store.importCsv(csv, ExperienceStore::ImportMode::Replace,
+                                 sc::core::access::Session::accessControlDisabled(), &base);
         QVERIFY2(n, qPrintable(n ? QString() : n.error().toString()));
         QCOMPARE(*n, std::size_t {3});
         QCOMPARE(base.sequenceCount(), std::size_t {3});
@@ -336,9 +345,11 @@ private Q_SLOTS:
         QCOMPARE(count(**db, QStringLiteral("experience_states")), 4);
 
         // Append adds; Replace again replaces.
-        QVERIFY(store.importCsv(csv, ExperienceStore::ImportMode::Append, &base));
+        QVERIFY(store.importCsv(csv, ExperienceStore::ImportMode::Append,
+                                sc::core::access::Session::accessControlDisabled(), &base));
         QCOMPARE(base.sequenceCount(), std::size_t {6});
-        QVERIFY(store.importCsv(csv, ExperienceStore::ImportMode::Replace, &base));
+        QVERIFY(store.importCsv(csv, ExperienceStore::ImportMode::Replace,
+                                sc::core::access::Session::accessControlDisabled(), &base));
         QCOMPARE(base.sequenceCount(), std::size_t {3});
         QCOMPARE(count(**db, QStringLiteral("experience_steps")), 12);
 
@@ -348,7 +359,8 @@ private Q_SLOTS:
         bad.write(
             "# splinecell-experience 1\nsequence,assembly,step,phase,Fx,Fy,Fz,Mx,My,Mz,move,e\n1,0,0,x\n");
         bad.close();
-        const auto refused = store.importCsv(bad.fileName(), ExperienceStore::ImportMode::Replace, &base);
+        const auto refused = store.importCsv(bad.fileName(), ExperienceStore::ImportMode::Replace,
+                                             sc::core::access::Session::accessControlDisabled(), &base);
         QVERIFY(!refused);
         QCOMPARE(refused.error().line, 3);
         QCOMPARE(base.sequenceCount(), std::size_t {3});

@@ -1,0 +1,80 @@
+#include "core/assembly/ForceReader.h"
+
+#include "core/live/WrenchBuffer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sc::core::assembly {
+
+ForceReader::ForceReader(cell::SensorLink &link, calibration::SensorChain chain, live::WrenchBuffer *buffer,
+                         double sampleClockS)
+    : m_link(link)
+    , m_chain(std::move(chain))
+    , m_buffer(buffer)
+    , m_sampleClockS(sampleClockS)
+{ }
+
+calibration::Expected<calibration::Wrench> ForceReader::tare(int samples)
+{
+    const int n = std::max(1, samples);
+    calibration::Wrench sum;
+    for (int i = 0; i < n; ++i) {
+        auto s = m_link.read();
+        if (!s)
+            return s.error();
+        m_last = *s;
+        const calibration::Wrench w = m_chain.wrenchFromCounts(s->counts);
+        sum = sum + w;
+        publish(*s, w - m_bias);
+    }
+    for (double &v : sum.v)
+        v /= n;
+    m_bias = sum;
+    return m_bias;
+}
+
+calibration::Wrench ForceReader::toBase(const calibration::Wrench &s, double thetaRad)
+{
+    const double c = std::cos(thetaRad);
+    const double sn = std::sin(thetaRad);
+    calibration::Wrench b = s;
+    b[0] = c * s[0] - sn * s[1];
+    b[1] = sn * s[0] + c * s[1];
+    b[3] = c * s[3] - sn * s[4];
+    b[4] = sn * s[3] + c * s[4];
+    return b;
+}
+
+calibration::Expected<calibration::Wrench> ForceReader::read(double thetaRad)
+{
+    auto s = m_link.read();
+    if (!s)
+        return s.error();
+    m_last = *s;
+    const calibration::Wrench w = toBase(m_chain.wrenchFromCounts(s->counts) - m_bias, thetaRad);
+    publish(*s, w);
+    return w;
+}
+
+void ForceReader::publish(const cell::RawSample &s, const calibration::Wrench &w)
+{
+    if (m_buffer) {
+        // The link's clock when it has one (host time of reception), else a nominal sample clock.
+        if (s.hostTimeNs != 0) {
+            if (m_firstNs == 0)
+                m_firstNs = s.hostTimeNs;
+            m_clockS = 1e-9 * static_cast<double>(s.hostTimeNs - m_firstNs);
+        }
+        live::WrenchSample sample;
+        sample.timeS = m_clockS;
+        sample.sequence = s.sequence;
+        sample.counts = s.counts;
+        sample.wrench = w;
+        m_buffer->push(sample);
+    }
+    if (s.hostTimeNs == 0)
+        m_clockS += m_sampleClockS;
+}
+
+} // namespace sc::core::assembly

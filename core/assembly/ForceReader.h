@@ -1,0 +1,57 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "calibration/SensorChain.h"
+#include "calibration/Wrench.h"
+#include "core/cell/SensorLink.h"
+
+namespace sc::core::live {
+class WrenchBuffer;
+}
+
+namespace sc::core::assembly {
+
+/**
+ * @brief Reads the wrist sensor for the controller: link → counts → the active calibration
+ * (per-element fits and M) → minus tare, and turns the result into the robot's base axes.
+ *
+ * The sensor turns with joint 4 (core/sim/FRAMES.md), so a reading taken at θ is rotated by
+ * +θ about Z before it is discretised: the corrective moves of the profile are base-frame
+ * moves (±X, ±Y), and at θ = 10° an unrotated Fx would leak 17 % into the wrong axis.
+ * Every reading also goes to the live buffer (when given), so the display sees what the
+ * controller sees.
+ */
+class ForceReader
+{
+public:
+    ForceReader(cell::SensorLink &link, calibration::SensorChain chain, live::WrenchBuffer *buffer = nullptr,
+                double sampleClockS = 0.001);
+
+    /// @brief Averages @p samples readings in free space and keeps them as the bias.
+    calibration::Expected<calibration::Wrench> tare(int samples = 16);
+    void setBias(const calibration::Wrench &bias) { m_bias = bias; }
+    const calibration::Wrench &bias() const { return m_bias; }
+
+    /// @brief One tared reading, base axes, at tool rotation @p thetaRad.
+    calibration::Expected<calibration::Wrench> read(double thetaRad);
+
+    /// @brief The raw sample behind the last read().
+    const cell::RawSample &lastSample() const { return m_last; }
+    const calibration::SensorChain &chain() const { return m_chain; }
+    /// @brief Rotates the sensor-frame wrench @p s by @p thetaRad about Z (sensor → base axes).
+    static calibration::Wrench toBase(const calibration::Wrench &s, double thetaRad);
+
+private:
+    void publish(const cell::RawSample &s, const calibration::Wrench &w);
+
+    cell::SensorLink &m_link;
+    calibration::SensorChain m_chain;
+    live::WrenchBuffer *m_buffer;
+    calibration::Wrench m_bias;
+    cell::RawSample m_last;
+    double m_clockS = 0.0;
+    std::int64_t m_firstNs = 0;
+    double m_sampleClockS;
+};
+
+} // namespace sc::core::assembly

@@ -1,0 +1,215 @@
+#include "core/assembly/LearnedStrategy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sc::core::assembly {
+
+using learning::Move;
+using learning::MoveKind;
+using learning::MoveOutcome;
+
+namespace {
+/// Lateral level (Fx, Fy, Mx, My) from which the insertion corrects before it goes on.
+constexpr int kCorrectFromLevel = 2;
+
+learning::TaskPhase phase(const Observation &o)
+{
+    return o.state.phase;
+}
+} // namespace
+
+LearnedStrategy::LearnedStrategy(const learning::TuningProfile &profile,
+                                 const learning::ExperienceBase &experience, std::uint64_t seed)
+    : m_profile(profile)
+    , m_experience(experience)
+    , m_induction(profile, seed)
+    , m_spiral(profile)
+    , m_limitSteps(
+          std::max(1, static_cast<int>(std::lround(profile.rotation.limit / profile.increments.theta))))
+{ }
+
+void LearnedStrategy::beginAssembly(int)
+{
+    m_failed.clear();
+    m_search = {};
+    m_pendingUndo.reset();
+    m_undoing = false;
+    m_lastPhase = learning::TaskPhase::Approach;
+    m_randomDone = false;
+    m_exhaustedSigns = 0;
+    m_rotating.reset();
+    m_spiral.reset();
+}
+
+void LearnedStrategy::restarted()
+{
+    m_failed.clear();
+    m_rotating.reset();
+}
+
+bool LearnedStrategy::failedIn(learning::StateKey state, const Move &move) const
+{
+    const auto it = m_failed.find(state);
+    return it != m_failed.end() && it->second.contains(move.code());
+}
+
+std::optional<Move> LearnedStrategy::rotationSearch(const Observation &now, const Move &move)
+{
+    // Keep within ±limit of the nominal phase (§6.6: "allowed to rotate 10 degrees in clockwise
+    // direction and then in counter clockwise direction"); at the limit, jump to the other side.
+    const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+    const int sign = move.kind == MoveKind::PlusTheta ? 1 : -1;
+    if (std::abs(at + sign * move.steps) <= m_limitSteps)
+        return move;
+    m_exhaustedSigns |= sign > 0 ? 1 : 2;
+    if (m_exhaustedSigns == 3)
+        return std::nullopt;
+    const int target = -sign * move.steps; // the first probe on the other side
+    const int jump = std::clamp(std::abs(target - at), 1, Move::kMaxSteps);
+    m_rotating = Move(sign > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta, move.steps);
+    return Move(sign > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta, jump);
+}
+
+std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::TaskPhase phase)
+{
+    if (m_pendingUndo) {
+        const Move undo = *m_pendingUndo;
+        m_pendingUndo.reset();
+        m_undoing = true;
+        return undo;
+    }
+    if (m_rotating) {
+        if (auto m = rotationSearch(now, *m_rotating))
+            return m;
+        m_rotating.reset();
+    }
+    const learning::StateKey key = now.state.key();
+    if (phase != m_lastPhase) {
+        // A new phase is a new situation: the search of the last one does not carry over.
+        m_search = {};
+        m_rotating.reset();
+        m_lastPhase = phase;
+    }
+    const auto lateralLevel = [&] {
+        return std::max(
+            {now.state.magnitude(0), now.state.magnitude(1), now.state.magnitude(3), now.state.magnitude(4)});
+    };
+    if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed
+        && lateralLevel() < kCorrectFromLevel) {
+        // Below every threshold and with little side load the insertion goes on (§6.5): by
+        // steps, or by the free insertion an example taught. A side load of level 2 or more is
+        // corrected first: the tilt it means is how a two-point contact and a wedge begin (§5.1).
+        m_search = {};
+        if (const auto c = m_experience.lookup(key); c && c->move.isAxial() && !failedIn(key, c->move))
+            return c->move;
+        if (const auto c = m_experience.lookup(key);
+            c && c->move.kind == MoveKind::GuardedInsert && !failedIn(key, c->move))
+            return c->move;
+        return Move(MoveKind::InsertZ);
+    }
+    if (!m_search.active) {
+        if (const auto c = m_experience.lookup(key); c && !failedIn(key, c->move)) {
+            m_search = {true, key, {}};
+            if (!c->move.isRotation())
+                return c->move;
+            if (m_exhaustedSigns != 3) {
+                if (auto m = rotationSearch(now, c->move))
+                    return m;
+            }
+        }
+        if (m_experience.isEmpty() && !m_randomDone && !now.state.isQuiet()
+            && phase != learning::TaskPhase::Insertion) {
+            m_randomDone = true;
+            m_search = {true, key, {}};
+            return m_induction.randomStartMove();
+        }
+        m_search = {true, key, {}};
+    }
+    if (m_search.candidates.empty()) {
+        // The tree of the state the search started in (after an undo we are back there).
+        const auto origin = learning::State::fromKey(m_search.origin);
+        const learning::State &s = origin ? *origin : now.state;
+        m_search.candidates = m_induction.searchTree(s);
+        // Held up with no strong side load: the shaft may be on a chamfer that a firmer push
+        // (the guarded insertion, up to the Fz threshold) rides down; try that first.
+        const int side = std::max({s.magnitude(0), s.magnitude(1), s.magnitude(3), s.magnitude(4)});
+        if (phase == learning::TaskPhase::FineMotion && side < kCorrectFromLevel) {
+            m_search.candidates.push_back(Move(MoveKind::GuardedInsert));
+            std::rotate(m_search.candidates.begin(), m_search.candidates.end() - 1,
+                        m_search.candidates.end());
+        }
+    }
+    for (const Move &m : m_search.candidates) {
+        if (failedIn(m_search.origin, m))
+            continue;
+        if (m.isRotation()) {
+            if (m_exhaustedSigns == 3)
+                continue; // both sides searched to the limit: rotation is not the answer here
+            if (auto r = rotationSearch(now, m))
+                return r;
+            m_failed[m_search.origin].insert(m.code());
+            continue;
+        }
+        return m;
+    }
+    // The tree is spent in this state: the spiral search (§5.6).
+    if (phase != learning::TaskPhase::Insertion) {
+        if (auto m = m_spiral.next())
+            return m;
+    }
+    return std::nullopt;
+}
+
+void LearnedStrategy::moveDone(const Observation &before, const Move &move, const Observation &after,
+                               MoveOutcome outcome)
+{
+    if (m_undoing) {
+        m_undoing = false; // back where the search started: go on with its tree
+        return;
+    }
+    const learning::StateKey origin = m_search.active ? m_search.origin : before.state.key();
+    if (move.isRotation() && after.state == before.state && before.compressed) {
+        // Teeth on teeth: nothing says which way; go on the same way (rotation search), in steps
+        // of the largest search size (a jump to the other side keeps that step too).
+        if (!m_rotating || m_rotating->kind != move.kind) {
+            const int largest = m_profile.searchSizes.empty()
+                ? 1
+                : *std::max_element(m_profile.searchSizes.begin(), m_profile.searchSizes.end());
+            m_rotating = Move(move.kind, std::clamp(largest, 1, Move::kMaxSteps));
+        }
+        return;
+    }
+    m_rotating.reset();
+    if (learning::carriedTask(outcome)) {
+        m_search = {};
+        if (!move.isRotation())
+            m_exhaustedSigns = 0; // somewhere else now: the rotation search may be needed again
+        return;
+    }
+    m_failed[origin].insert(move.code());
+    m_failed[before.state.key()].insert(move.code());
+    if (outcome == MoveOutcome::Failed && after.e > before.e && move.isTranslation()) {
+        m_pendingUndo = move.opposite(); // worse: undo, then the next leaf from the same place
+        return;
+    }
+    if (move.isRotation()) {
+        // A rotation that changed the state found something (a tooth chamfer biting): decide
+        // afresh from the new state rather than turning back.
+        m_search = {};
+        return;
+    }
+    if (outcome == MoveOutcome::Stalled && move.kind == MoveKind::GuardedInsert
+        && phase(before) == learning::TaskPhase::FineMotion) {
+        // The push did not ride down: come back up to where the search started.
+        const int steps
+            = static_cast<int>(std::lround((after.depthM - before.depthM) / m_profile.increments.z));
+        if (steps > 0)
+            m_pendingUndo = Move(MoveKind::RetractZ, std::min(steps, Move::kMaxSteps));
+        return;
+    }
+    if (outcome == MoveOutcome::Stalled)
+        m_search = {};
+}
+
+} // namespace sc::core::assembly

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "core/assembly/AssemblyStrategy.h"
+#include "core/assembly/SpiralPath.h"
+#include "core/learning/ExperienceBase.h"
+#include "core/learning/InductionSearch.h"
+#include "core/learning/TuningProfile.h"
+
+#include <unordered_map>
+#include <unordered_set>
+
+namespace sc::core::assembly {
+
+/**
+ * @brief The learning strategy (§6.4–6.7; DESIGN.md "the reading we build").
+ *
+ * In each state:
+ * 1. learning by examples — when the experience base holds the state, the next move of the
+ *    stored sequence with the lowest remaining total E (§6.7.1), unless that move already
+ *    failed in this state during this assembly;
+ * 2. while the base is empty, a random start move (§6.5), once per assembly;
+ * 3. learning by induction — the corrective-move search tree of Fig. 6.4 (InductionSearch),
+ *    skipping the moves that failed in this state during this assembly.
+ * A corrective move that makes things worse (E rises) is undone at once and the next leaf of
+ * the same state's tree is tried from where it started, so the tree of Fig. 6.4 is searched
+ * from one place rather than walked away from it. A rotation that leaves the state unchanged (teeth resting
+ * on teeth: no force says which way) is neither success nor failure: the rotation search of §5.6 goes on the
+ * same way up to the profile's rotation limit, then jumps to the other side. When a state's tree is spent,
+ * the spiral search of §5.6. The experience itself is updated by the caller after the assembly
+ * (ExperienceStore::persistAssembly, or ExperienceBase::addSequence without a database).
+ */
+class LearnedStrategy : public AssemblyStrategy
+{
+public:
+    LearnedStrategy(const learning::TuningProfile &profile, const learning::ExperienceBase &experience,
+                    std::uint64_t seed);
+
+    QString name() const override { return QStringLiteral("learned"); }
+    void beginAssembly(int ordinal) override;
+    void restarted() override;
+    std::optional<learning::Move> nextMove(const Observation &now, learning::TaskPhase phase) override;
+    void moveDone(const Observation &before, const learning::Move &move, const Observation &after,
+                  learning::MoveOutcome outcome) override;
+
+private:
+    bool failedIn(learning::StateKey state, const learning::Move &move) const;
+    std::optional<learning::Move> rotationSearch(const Observation &now, const learning::Move &move);
+
+    learning::TuningProfile m_profile;
+    const learning::ExperienceBase &m_experience;
+    learning::InductionSearch m_induction;
+    SpiralPath m_spiral;
+    std::unordered_map<learning::StateKey, std::unordered_set<std::uint8_t>> m_failed;
+    bool m_randomDone = false;
+    int m_limitSteps = 10; ///< rotation limit in θ increments
+    int m_exhaustedSigns = 0; ///< bit 0: + side searched to the limit, bit 1: − side
+    std::optional<learning::Move> m_rotating; ///< the rotation search in progress
+
+    struct Search
+    {
+        bool active = false;
+        learning::StateKey origin = learning::kNoStateKey;
+        std::vector<learning::Move> candidates;
+    };
+    Search m_search; ///< the tree being searched (continues after an undo or a neutral move)
+    std::optional<learning::Move> m_pendingUndo;
+    bool m_undoing = false;
+    learning::TaskPhase m_lastPhase = learning::TaskPhase::Approach;
+};
+
+} // namespace sc::core::assembly

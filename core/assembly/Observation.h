@@ -1,0 +1,25 @@
+#pragma once
+
+#include "calibration/Wrench.h"
+#include "core/cell/Pose.h"
+#include "core/learning/State.h"
+
+namespace sc::core::assembly {
+
+/**
+ * @brief What a strategy knows when it chooses a move: the discretised state and its E, the
+ * reading behind it, where the robot was commanded, and how deep that is.
+ */
+struct Observation
+{
+    learning::State state;
+    double e = 0.0; ///< E = sqrt(Σ w(l)·l²), §6.7
+    calibration::Wrench wrench; ///< tared, base axes (N, N·m)
+    cell::Pose commanded; ///< last commanded pose (m, rad)
+    double depthM = 0.0; ///< commanded tip depth below the hole's top face (negative: above)
+    double rotationRad = 0.0; ///< commanded θ minus the nominal θ of the hole
+    bool compressed = false; ///< Fz at or beyond the contact level: the shaft is held up
+    bool thresholdCrossed = false; ///< a force threshold of the profile is crossed (§7.3.1)
+};
+
+} // namespace sc::core::assembly

@@ -1,0 +1,36 @@
+#pragma once
+
+#include "core/learning/Move.h"
+#include "core/learning/TuningProfile.h"
+
+#include <optional>
+
+namespace sc::core::assembly {
+
+/**
+ * @brief The spiral search of §5.6 ("the robot goes through a spiral search pattern for the
+ * next starting point") as robot commands: a square spiral of lateral moves around the point
+ * where the shaft landed, legs growing by one X/Y increment every half turn (the profile's
+ * pitch and arc step are the X/Y increment), out to the profile's maximum radius. Each leg
+ * step is one command, so the sensor is read at every probe point.
+ */
+class SpiralPath
+{
+public:
+    explicit SpiralPath(const learning::TuningProfile &profile);
+
+    /// @brief The next probe move; nullopt once the spiral has reached its maximum radius.
+    std::optional<learning::Move> next();
+    void reset();
+    int probes() const { return m_probes; }
+
+private:
+    int m_maxLeg = 0; ///< legs grow to 2·radius/increment
+    int m_leg = 1;
+    int m_inLeg = 0;
+    int m_direction = 0; ///< 0 +X, 1 +Y, 2 −X, 3 −Y
+    int m_legsAtLength = 0;
+    int m_probes = 0;
+};
+
+} // namespace sc::core::assembly

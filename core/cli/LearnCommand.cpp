@@ -1,0 +1,178 @@
+#include "core/cli/LearnCommand.h"
+
+#include "core/access/AccountStore.h"
+#include "core/assembly/Campaign.h"
+#include "core/cli/CliCredentials.h"
+#include "core/cli/DatabaseOption.h"
+#include "core/cli/ExitCode.h"
+#include "core/storage/Database.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <map>
+#include <unistd.h>
+
+namespace sc::core::cli {
+
+namespace {
+
+QJsonValue optionalNumber(const std::optional<double> &v)
+{
+    return v ? QJsonValue(*v) : QJsonValue(QJsonValue::Null);
+}
+
+} // namespace
+
+void LearnCommand::configure(QCommandLineParser &parser) const
+{
+    parser.addOption({QStringLiteral("assemblies"), QStringLiteral("Number of assemblies (1..1000000)."),
+                      QStringLiteral("N")});
+    parser.addOption({QStringLiteral("seed"),
+                      QStringLiteral("Seed of the parts' initial errors (default 1)."), QStringLiteral("S"),
+                      QStringLiteral("1")});
+    parser.addOption({QStringLiteral("strategy"), QStringLiteral("learned (default) or fixed."),
+                      QStringLiteral("learned|fixed"), QStringLiteral("learned")});
+    parser.addOption({QStringLiteral("part"), QStringLiteral("spline (default) or plain."),
+                      QStringLiteral("spline|plain"), QStringLiteral("spline")});
+    parser.addOption({QStringLiteral("fresh"),
+                      QStringLiteral("Start from an empty experience database (engineer level; audited).")});
+    DatabaseOption::add(parser);
+    CliCredentials::add(parser);
+}
+
+int LearnCommand::run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out)
+{
+    if (!positional.isEmpty()) {
+        out.error(QStringLiteral("learn: unexpected argument '%1'").arg(positional.first()));
+        return kExitUsage;
+    }
+    if (!parser.isSet(QStringLiteral("assemblies"))) {
+        out.error(QStringLiteral("learn: --assemblies is required"));
+        return kExitUsage;
+    }
+    assembly::CampaignOptions options;
+    bool ok = false;
+    options.assemblies = parser.value(QStringLiteral("assemblies")).toInt(&ok);
+    if (!ok || options.assemblies < 1 || options.assemblies > 1000000) {
+        out.error(QStringLiteral("learn: --assemblies '%1' must be a whole number from 1 to 1000000")
+                      .arg(parser.value(QStringLiteral("assemblies"))));
+        return kExitUsage;
+    }
+    options.seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
+    if (!ok) {
+        out.error(QStringLiteral("learn: --seed '%1' is not a whole number")
+                      .arg(parser.value(QStringLiteral("seed"))));
+        return kExitUsage;
+    }
+    options.strategy = parser.value(QStringLiteral("strategy"));
+    if (options.strategy != QLatin1String("learned") && options.strategy != QLatin1String("fixed")) {
+        out.error(
+            QStringLiteral("learn: --strategy must be 'learned' or 'fixed', not '%1'").arg(options.strategy));
+        return kExitUsage;
+    }
+    options.part = parser.value(QStringLiteral("part"));
+    if (options.part != QLatin1String("spline") && options.part != QLatin1String("plain")) {
+        out.error(QStringLiteral("learn: --part must be 'spline' or 'plain', not '%1'").arg(options.part));
+        return kExitUsage;
+    }
+    options.fresh = parser.isSet(QStringLiteral("fresh"));
+
+    auto db = DatabaseOption::open(parser, out);
+    if (!db)
+        return kExitFailure;
+    access::AccountStore accounts(*db);
+    auto session = CliCredentials::session(parser, accounts);
+    if (!session) {
+        out.error(session.error());
+        return kExitFailure;
+    }
+    options.session = *session;
+
+    // A progress bar on stderr for a person at a terminal; nothing for scripts and logs.
+    const bool bar = ::isatty(fileno(stderr)) && options.assemblies >= 20;
+    int lastPercent = -1;
+    auto report = assembly::Campaign::run(options, db.get(), [&](const assembly::AssemblyResult &r) {
+        if (!bar)
+            return;
+        const int percent = (r.index + 1) * 100 / options.assemblies;
+        if (percent == lastPercent)
+            return;
+        lastPercent = percent;
+        const int filled = percent / 5;
+        out.progress(QStringLiteral("\r[%1%2] %3% (%4/%5)")
+                         .arg(QString(filled, QLatin1Char('#')), QString(20 - filled, QLatin1Char(' ')))
+                         .arg(percent, 3)
+                         .arg(r.index + 1)
+                         .arg(options.assemblies));
+        if (r.index + 1 == options.assemblies)
+            out.progress(QStringLiteral("\n"));
+    });
+    if (!report) {
+        out.error(QStringLiteral("learn: %1").arg(report.error().toString()));
+        return kExitFailure;
+    }
+    const assembly::CampaignSummary &s = report->summary;
+    if (out.json()) {
+        QJsonArray list;
+        for (const assembly::AssemblyResult &r : report->assemblies) {
+            list.append(QJsonObject {
+                {QStringLiteral("index"), r.index},
+                {QStringLiteral("success"), r.success},
+                {QStringLiteral("abort_reason"),
+                 r.success ? QJsonValue(QJsonValue::Null) : QJsonValue(r.abortReason)},
+                {QStringLiteral("moves"), r.moves},
+                {QStringLiteral("task_moves"), r.taskMoves},
+                {QStringLiteral("visited_states"), r.visitedStates},
+                {QStringLiteral("new_states"), r.newStates},
+                {QStringLiteral("cycle_time_s"), r.cycleTimeS},
+                {QStringLiteral("oracle_moves"), r.oracleMoves},
+            });
+        }
+        out.document(QJsonObject {
+            {QStringLiteral("assemblies"), list},
+            {QStringLiteral("summary"),
+             QJsonObject {
+                 {QStringLiteral("success_rate"), s.successRate},
+                 {QStringLiteral("gi_s"), optionalNumber(s.giS)},
+                 {QStringLiteral("gi_l"), optionalNumber(s.giL)},
+                 {QStringLiteral("mean_moves_first10"), s.meanMovesFirst10},
+                 {QStringLiteral("mean_moves_last20"), s.meanMovesLast20},
+             }},
+        });
+        return kExitOk;
+    }
+    std::map<QString, int> reasons;
+    double oracle = 0.0;
+    for (const assembly::AssemblyResult &r : report->assemblies) {
+        oracle += r.oracleMoves;
+        if (!r.success)
+            ++reasons[r.abortReason];
+    }
+    oracle /= static_cast<double>(report->assemblies.size());
+    const auto fmt = [](const std::optional<double> &v) {
+        return v ? QString::number(*v, 'f', 3) : QStringLiteral("—");
+    };
+    out.text(QStringLiteral("%1 strategy, %2 part, seed %3, database %4")
+                 .arg(options.strategy, options.part)
+                 .arg(options.seed)
+                 .arg(db->path()));
+    out.text(QStringLiteral("  assemblies           %1").arg(s.assemblies));
+    out.text(QStringLiteral("  successes            %1 (%2 %)")
+                 .arg(s.successes)
+                 .arg(100.0 * s.successRate, 0, 'f', 1));
+    out.text(QStringLiteral("  GI_S                 %1  (first %2 excluded, §7.3.2)")
+                 .arg(fmt(s.giS))
+                 .arg(options.profile.gradingExcludeFirst));
+    out.text(QStringLiteral("  GI_L                 %1").arg(fmt(s.giL)));
+    out.text(QStringLiteral("  mean moves, first 10 %1").arg(s.meanMovesFirst10, 0, 'f', 2));
+    out.text(QStringLiteral("  mean moves, last 20  %1").arg(s.meanMovesLast20, 0, 'f', 2));
+    out.text(QStringLiteral("  mean oracle moves    %1").arg(oracle, 0, 'f', 2));
+    out.text(QStringLiteral("  mean cycle time      %1 s").arg(s.meanCycleTimeS, 0, 'f', 1));
+    for (const auto &[reason, n] : reasons)
+        out.text(QStringLiteral("  aborted: %1 × %2").arg(n).arg(reason));
+    return kExitOk;
+}
+
+} // namespace sc::core::cli

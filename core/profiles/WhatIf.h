@@ -1,0 +1,56 @@
+#pragma once
+
+#include "calibration/Expected.h"
+#include "core/assembly/CampaignSummary.h"
+#include "core/learning/TuningProfile.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace sc::core::profiles {
+
+/// @brief One profile's learning curve in a what-if comparison.
+struct WhatIfCurve
+{
+    QString profileName;
+    int profileVersion = 0;
+    std::vector<int> moves; ///< moves per assembly, in order (the learning curve, §7.3.10)
+    std::vector<bool> success;
+    assembly::CampaignSummary summary;
+
+    QJsonObject toJson() const;
+};
+
+/// @brief The candidate's and the active profile's curves on the same seeded parts.
+struct WhatIfResult
+{
+    int assemblies = 0;
+    std::uint64_t seed = 0;
+    WhatIfCurve candidate;
+    WhatIfCurve active;
+
+    QJsonObject toJson() const;
+};
+
+/**
+ * @brief What-if learning (issue 7): N simulated assemblies with a candidate profile and with
+ * the active one, each from an empty experience base, on the same seeded parts
+ * (assembly::Campaign with no database: nothing is stored), compared as learning curves.
+ * Synchronous: call it on a worker thread from a GUI.
+ */
+class WhatIf
+{
+public:
+    /// Called after each assembly: (assemblies done, of how many in all), both runs counted.
+    using Progress = std::function<void(int done, int total)>;
+
+    static calibration::Expected<WhatIfResult> run(const learning::TuningProfile &candidate,
+                                                   const learning::TuningProfile &active, int assemblies,
+                                                   std::uint64_t seed, const Progress &progress = {});
+};
+
+} // namespace sc::core::profiles

@@ -1,0 +1,123 @@
+#pragma once
+
+#include "calibration/SensorChain.h"
+#include "core/access/Session.h"
+#include "core/assembly/AssemblyResult.h"
+#include "core/cell/RobotLink.h"
+#include "core/cell/SensorLink.h"
+#include "core/learning/ExperienceBase.h"
+#include "core/learning/Move.h"
+#include "core/learning/MoveRecord.h"
+#include "core/learning/TaskPhase.h"
+#include "core/learning/TuningProfile.h"
+#include "core/live/WrenchBuffer.h"
+#include "core/session/BatchRequest.h"
+#include "core/session/CellSettings.h"
+#include "core/session/CellState.h"
+#include "core/sim/SimulatedCell.h"
+
+#include <QDateTime>
+#include <QObject>
+
+#include <memory>
+#include <unordered_set>
+
+namespace sc::core::device {
+class CancelToken;
+}
+namespace sc::core::storage {
+class Database;
+class ExperienceStore;
+} // namespace sc::core::storage
+namespace sc::core::profiles {
+class BatchLock;
+}
+namespace sc::core::assembly {
+class AssemblyController;
+class AssemblyStrategy;
+class ForceReader;
+} // namespace sc::core::assembly
+
+namespace sc::core::session {
+
+/**
+ * @brief The cell's worker: lives on the worker thread and owns the links, the controller, the
+ * strategies, the experience base and its own database connection (DESIGN.md "Threads and data
+ * flow"). Everything is created on that thread by connectCell()/openDatabase(); commands arrive
+ * as queued calls from CellSession; a batch runs one assembly per event-loop turn, so a queued
+ * stop is seen between assemblies and the shared tokens inside them.
+ */
+class CellWorker : public QObject
+{
+    Q_OBJECT
+
+public:
+    CellWorker(QString databasePath, learning::TuningProfile profile, sim::SimulatedCellConfig simulation,
+               std::shared_ptr<live::WrenchBuffer> wrenches, std::shared_ptr<device::CancelToken> stop,
+               std::shared_ptr<device::CancelToken> eStop);
+    ~CellWorker() override;
+
+    // Queued from CellSession (run on the worker thread).
+    void connectCell(const CellSettings &settings);
+    void disconnectCell();
+    void startBatch(const BatchRequest &request, const access::Session &session);
+    void stopBatch();
+    void reset();
+    void step(const BatchRequest &request);
+    void jog(const learning::Move &move);
+    void setGripperClosed(bool closed);
+    void home();
+    void tare();
+    void setProfile(const learning::TuningProfile &profile);
+    /// @brief Cooperative end before the thread quits: stop, retract, close.
+    void shutdown();
+
+Q_SIGNALS:
+    void stateChanged(sc::core::session::CellState state, const QString &detail);
+    void phaseChanged(sc::core::learning::TaskPhase phase);
+    void moveRecorded(const sc::core::learning::MoveRecord &record);
+    void assemblyFinished(const sc::core::assembly::AssemblyResult &result);
+    void batchFinished(int assemblies, int successes, const QString &reason);
+    void poseChanged(const sc::core::cell::Pose &pose);
+    void tareChanged(const sc::calibration::Wrench &bias, const QDateTime &when);
+    void linkChanged(bool connected, const QString &description);
+    void errorOccurred(const QString &message);
+
+private:
+    bool openDatabase();
+    void buildController();
+    bool prepareBatch(const BatchRequest &request, const access::Session &session);
+    void runNext();
+    void finishBatch(const QString &reason);
+    void setState(CellState state, const QString &detail = {});
+    calibration::SensorChain activeChain();
+    assembly::AssemblyResult runOne(int index);
+
+    QString m_databasePath;
+    learning::TuningProfile m_profile;
+    sim::SimulatedCellConfig m_simulation;
+    std::shared_ptr<live::WrenchBuffer> m_wrenches;
+    std::shared_ptr<device::CancelToken> m_stop;
+    std::shared_ptr<device::CancelToken> m_eStop;
+
+    std::unique_ptr<storage::Database> m_db;
+    std::unique_ptr<storage::ExperienceStore> m_store;
+    learning::ExperienceBase m_experience;
+    std::unordered_set<learning::StateKey> m_visited;
+
+    std::shared_ptr<sim::SimulatedCell> m_simCell; ///< set for the simulated cell
+    std::unique_ptr<cell::RobotLink> m_robot;
+    std::unique_ptr<cell::SensorLink> m_sensor;
+    std::unique_ptr<assembly::ForceReader> m_forces;
+    std::unique_ptr<assembly::AssemblyController> m_controller;
+    std::unique_ptr<assembly::AssemblyStrategy> m_strategy;
+    std::unique_ptr<profiles::BatchLock> m_lock; ///< held while a batch runs
+
+    CellState m_state = CellState::Disconnected;
+    BatchRequest m_batch;
+    int m_done = 0;
+    int m_successes = 0;
+    bool m_stopRequested = false;
+};
+
+} // namespace sc::core::session

@@ -1,0 +1,195 @@
+// `splinecell-cli learn` (issue 5): the JSON document exactly as specified, the oracle as a
+// lower bound, accumulation across runs in one database file, --fresh needing the engineer
+// level, and usage errors.
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run cli(const QStringList &args, const QString &password = {}, const QByteArray &stdinText = {})
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_DATA_HOME"),
+               QDir::tempPath() + QStringLiteral("/splinecell-learn-test-data"));
+    if (!password.isEmpty())
+        env.insert(QStringLiteral("SPLINECELL_PASSWORD"), password);
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
+    p.write(stdinText);
+    p.closeWriteChannel();
+    if (!p.waitForFinished(300000)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+qint64 assembliesIn(const QString &path)
+{
+    qint64 n = -1;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("learn-count"));
+        db.setDatabaseName(path);
+        if (db.open()) {
+            QSqlQuery q(QStringLiteral("SELECT COUNT(*) FROM assemblies"), db);
+            if (q.next())
+                n = q.value(0).toLongLong();
+        }
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("learn-count"));
+    return n;
+}
+
+} // namespace
+
+class TestLearnCli : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void jsonDocument_data()
+    {
+        QTest::addColumn<QString>("strategy");
+        QTest::addColumn<QString>("part");
+        QTest::newRow("learned spline") << "learned"
+                                        << "spline";
+        QTest::newRow("fixed spline") << "fixed"
+                                      << "spline";
+        QTest::newRow("learned plain") << "learned"
+                                       << "plain";
+        QTest::newRow("fixed plain") << "fixed"
+                                     << "plain";
+    }
+    void jsonDocument()
+    {
+        QFETCH(QString, strategy);
+        QFETCH(QString, part);
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("learn.db"));
+        const Run r
+            = cli({QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("25"),
+                   QStringLiteral("--seed"), QStringLiteral("1"), QStringLiteral("--strategy"), strategy,
+                   QStringLiteral("--part"), part, QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QJsonParseError pe;
+        const QJsonObject doc = QJsonDocument::fromJson(r.out, &pe).object();
+        QCOMPARE(pe.error, QJsonParseError::NoError);
+        QCOMPARE(doc.keys(), (QStringList {QStringLiteral("assemblies"), QStringLiteral("summary")}));
+        const QJsonArray list = doc.value(QStringLiteral("assemblies")).toArray();
+        QCOMPARE(list.size(), 25);
+        const QStringList keys {"abort_reason", "cycle_time_s", "index",      "moves",         "new_states",
+                                "oracle_moves", "success",      "task_moves", "visited_states"};
+        int successes = 0;
+        for (int i = 0; i < list.size(); ++i) {
+            const QJsonObject a = list[i].toObject();
+            QCOMPARE(a.keys(), keys);
+            QCOMPARE(a.value(QStringLiteral("index")).toInt(), i);
+            const bool ok = a.value(QStringLiteral("success")).toBool();
+            successes += ok ? 1 : 0;
+            QCOMPARE(a.value(QStringLiteral("abort_reason")).isNull(), ok);
+            const int moves = a.value(QStringLiteral("moves")).toInt();
+            QVERIFY(a.value(QStringLiteral("task_moves")).toInt() <= moves);
+            QVERIFY(a.value(QStringLiteral("new_states")).toInt()
+                    <= a.value(QStringLiteral("visited_states")).toInt());
+            QVERIFY(a.value(QStringLiteral("oracle_moves")).toInt() >= 2); // approach + insertion at least
+            // The oracle is the physical limit: no success may use fewer moves.
+            if (ok)
+                QVERIFY2(moves >= a.value(QStringLiteral("oracle_moves")).toInt(),
+                         qPrintable(QString::number(i)));
+            QVERIFY(a.value(QStringLiteral("cycle_time_s")).toDouble() > 0.0);
+        }
+        const QJsonObject s = doc.value(QStringLiteral("summary")).toObject();
+        QCOMPARE(s.keys(),
+                 (QStringList {"gi_l", "gi_s", "mean_moves_first10", "mean_moves_last20", "success_rate"}));
+        QCOMPARE(s.value(QStringLiteral("success_rate")).toDouble(), successes / 25.0);
+        QVERIFY(s.value(QStringLiteral("gi_s")).toDouble() > 0.0
+                && s.value(QStringLiteral("gi_s")).toDouble() <= 1.0);
+        QCOMPARE(assembliesIn(db), 25);
+    }
+
+    void sameSeedSameParts()
+    {
+        // Same seed, same parts: the oracle (from the parts' true errors) is identical for both strategies.
+        QTemporaryDir dir;
+        QList<QList<int>> oracles;
+        for (const char *strategy : {"learned", "fixed"}) {
+            const Run r
+                = cli({QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("15"),
+                       QStringLiteral("--strategy"), QString::fromLatin1(strategy), QStringLiteral("--db"),
+                       dir.filePath(QString::fromLatin1(strategy) + QStringLiteral(".db")),
+                       QStringLiteral("--json")});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QList<int> o;
+            for (const auto &a :
+                 QJsonDocument::fromJson(r.out).object().value(QStringLiteral("assemblies")).toArray())
+                o << a.toObject().value(QStringLiteral("oracle_moves")).toInt();
+            oracles << o;
+        }
+        QCOMPARE(oracles[0], oracles[1]);
+    }
+
+    void accumulatesAndFresh()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("acc.db"));
+        const QStringList base {QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("5"),
+                                QStringLiteral("--db"), db};
+        QCOMPARE(cli(base).exitCode, 0);
+        QCOMPARE(cli(base).exitCode, 0);
+        QCOMPARE(assembliesIn(db), 10); // the history accumulates across runs
+        // With access control off, --fresh is allowed (and audited).
+        Run fresh = cli(base + QStringList {QStringLiteral("--fresh")});
+        QVERIFY2(fresh.exitCode == 0, fresh.err.constData());
+        // Once an account exists, an operator may not start from an empty experience database.
+        const Run added = cli({QStringLiteral("user"), QStringLiteral("add"), QStringLiteral("boss"),
+                               QStringLiteral("admin"), QStringLiteral("--db"), db},
+                              {}, "correct horse battery\n");
+        QVERIFY2(added.exitCode == 0, added.err.constData());
+        const Run refused = cli(base + QStringList {QStringLiteral("--fresh")});
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains("engineer"), refused.err.constData());
+        QCOMPARE(assembliesIn(db), 15); // nothing was run
+    }
+
+    void usageErrors_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no count") << QStringList {} << "--assemblies is required";
+        QTest::newRow("zero") << QStringList {"--assemblies", "0"} << "from 1 to 1000000";
+        QTest::newRow("letters") << QStringList {"--assemblies", "ten"} << "from 1 to 1000000";
+        QTest::newRow("strategy") << QStringList {"--assemblies", "2", "--strategy", "smart"}
+                                  << "'learned' or 'fixed'";
+        QTest::newRow("part") << QStringList {"--assemblies", "2", "--part", "gear"} << "'spline' or 'plain'";
+        QTest::newRow("seed") << QStringList {"--assemblies", "2", "--seed", "-x"} << "--seed";
+    }
+    void usageErrors()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        const Run r = cli(QStringList {QStringLiteral("learn")} + args
+                          + QStringList {QStringLiteral("--db"), dir.filePath(QStringLiteral("u.db"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLearnCli)
+#include "tst_learncli.moc"

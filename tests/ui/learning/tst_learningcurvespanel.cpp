@@ -1,0 +1,269 @@
+#include "core/learning/ExperienceBase.h"
+#include "core/learning/LevelWeights.h"
+#include "core/learning/TuningProfile.h"
+#include "core/storage/Database.h"
+#include "core/storage/ExperienceStore.h"
+#include "ui/AppContext.h"
+#include "ui/LearningCurveCsv.h"
+#include "ui/LearningCurvesPanel.h"
+#include "ui/plots/PlotWidget.h"
+
+#include <QComboBox>
+#include <QFile>
+#include <QFileInfo>
+#include <QLabel>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+using namespace sc::core::learning;
+using sc::core::storage::Database;
+using sc::core::storage::ExperienceStore;
+using sc::ui::AppContext;
+using sc::ui::LearningCurveCsv;
+using sc::ui::LearningCurveRun;
+using sc::ui::LearningCurvesPanel;
+using sc::ui::plots::PlotWidget;
+
+namespace {
+
+State st(TaskPhase phase, std::initializer_list<int> levels)
+{
+    State s;
+    s.phase = phase;
+    std::size_t i = 0;
+    for (int l : levels)
+        s.levels[i++] = static_cast<std::int8_t>(l);
+    return s;
+}
+
+MoveRecord rec(int index, State before, Move move, MoveOutcome outcome, State after)
+{
+    MoveRecord r;
+    r.index = index;
+    r.phase = after.phase;
+    r.move = move;
+    r.stateBefore = before;
+    r.state = after;
+    const LevelWeights w {TuningProfile {}};
+    r.eBefore = w.evaluate(before);
+    r.e = w.evaluate(after);
+    r.outcome = outcome;
+    return r;
+}
+
+/// An assembly: approach onto a face whose My level is @p face, @p failed failed tries, one
+/// correction, insertion: 3 + failed moves, of which 3 carry the task (2 when the insertion stalls).
+AssemblyRecord assembly(int ordinal, const QString &strategy, bool success, int failed, int face)
+{
+    using P = TaskPhase;
+    using K = MoveKind;
+    using O = MoveOutcome;
+    const State free = st(P::Approach, {0, 0, 0, 0, 0, 0});
+    const State onFace = st(P::FineMotion, {0, 0, -2, 0, face, 0});
+    const State worse = st(P::FineMotion, {0, 0, -3, 0, face + 1, 0});
+    const State in = st(P::Insertion, {0, 0, 0, 0, 0, 0});
+    AssemblyRecord a;
+    a.ordinal = ordinal;
+    a.strategy = strategy;
+    a.seed = 7;
+    a.success = success;
+    a.abortReason = success ? QString() : QStringLiteral("second jam");
+    a.cycleTimeS = 5.0 + 0.5 * failed;
+    a.profileName = QStringLiteral("thesis-default");
+    a.profileVersion = 1;
+    int i = 0;
+    a.moves.push_back(rec(i++, free, Move(K::GuardedApproach), O::Progressed, onFace));
+    for (int k = 0; k < failed; ++k)
+        a.moves.push_back(rec(i++, onFace, Move(K::PlusX), O::Failed, worse));
+    a.moves.push_back(rec(i++, failed > 0 ? worse : onFace, Move(K::MinusX), O::Succeeded, in));
+    a.moves.push_back(rec(i++, in, Move(K::InsertZ), success ? O::Progressed : O::Stalled, in));
+    a.visitedStates = failed > 0 ? 4 : 3;
+    a.newStates = ordinal == 0 ? a.visitedStates : 1;
+    return a;
+}
+
+} // namespace
+
+/// The learning curves panel on a database the test filled through ExperienceStore (no cell).
+class TestLearningCurvesPanel : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    std::unique_ptr<Database> m_db;
+    std::unique_ptr<LearningCurvesPanel> m_panel;
+
+    PlotWidget *plot(const char *name) { return m_panel->findChild<PlotWidget *>(QString::fromLatin1(name)); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        auto db = Database::open(m_dir.filePath(QStringLiteral("curves.db")));
+        QVERIFY(db);
+        m_db = std::move(db).value();
+        ExperienceStore store(*m_db);
+        ExperienceBase base;
+        for (int i = 0; i < 20; ++i) {
+            auto a = assembly(i, QStringLiteral("learned"), i != 3, (20 - i) / 4, 1 + i % 3);
+            QVERIFY(store.persistAssembly(a, &base));
+        }
+        for (int i = 0; i < 5; ++i) {
+            auto a = assembly(i, QStringLiteral("fixed"), true, 6, 2);
+            QVERIFY(store.persistAssembly(a, nullptr));
+        }
+        AppContext context;
+        context.database = m_db.get();
+        context.databasePath = m_db->path();
+        m_panel = std::make_unique<LearningCurvesPanel>(context);
+        m_panel->resize(1200, 800);
+        m_panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_panel.get()));
+    }
+
+    void cleanupTestCase()
+    {
+        m_panel.reset();
+        m_db.reset();
+    }
+
+    void loadsTheStoredRunsAtStart()
+    {
+        QCOMPARE(m_panel->objectName(), QStringLiteral("learning-curves"));
+        QCOMPARE(m_panel->storedRuns().size(), std::size_t {2});
+        QCOMPARE(m_panel->runKeys(), (QStringList {"db:21", "db:1"})); // newest first
+        QVERIFY(m_panel->primaryRun());
+        QCOMPARE(m_panel->primaryRun()->strategy, QStringLiteral("fixed"));
+        QVERIFY(!m_panel->comparisonRun());
+        QVERIFY(m_panel->findChild<QLabel *>(QStringLiteral("learningStatus"))
+                    ->text()
+                    .contains(QStringLiteral("25 assemblies")));
+    }
+
+    void drawsTheRunAndTheComparison()
+    {
+        QVERIFY(m_panel->selectPrimary(QStringLiteral("db:1")));
+        QVERIFY(m_panel->selectComparison(QStringLiteral("db:21")));
+        QCOMPARE(m_panel->primaryRun()->strategy, QStringLiteral("learned"));
+        QCOMPARE(m_panel->comparisonRun()->strategy, QStringLiteral("fixed"));
+
+        PlotWidget *moves = plot("learningMovesPlot");
+        QVERIFY(moves);
+        QCOMPARE(moves->seriesNames(), (QStringList {"learned/spline #1", "fixed/spline #21"}));
+        const QList<QPointF> learned = moves->seriesData(QStringLiteral("learned/spline #1"));
+        QCOMPARE(learned.size(), 20);
+        QCOMPARE(learned[0], QPointF(1, 8)); // 5 failed tries + approach, correction, insertion
+        QCOMPARE(learned[19], QPointF(20, 3));
+        QCOMPARE(moves->seriesData(QStringLiteral("fixed/spline #21")).size(), 5);
+
+        PlotWidget *indices = plot("learningIndicesPlot");
+        const QList<QPointF> giS = indices->seriesData(QStringLiteral("GI_S learned/spline #1"));
+        QCOMPARE(giS.size(), 5); // the first 15 have none (§7.3.2)
+        QCOMPARE(giS[0], QPointF(16, 0.75));
+        QCOMPARE(indices->seriesData(QStringLiteral("GI_L learned/spline #1")).size(), 20);
+        QCOMPARE(indices->yMin(), 0.0);
+        QCOMPARE(indices->yMax(), 1.0);
+
+        const QList<QPointF> rate
+            = plot("learningSuccessPlot")->seriesData(QStringLiteral("learned/spline #1"));
+        QCOMPARE(rate[3], QPointF(4, 0.75));
+        QCOMPARE(rate[19], QPointF(20, 0.95));
+        QCOMPARE(plot("learningCycleTimePlot")->seriesData(QStringLiteral("learned/spline #1"))[0],
+                 QPointF(1, 7.5));
+        const QList<QPointF> experience
+            = plot("learningExperiencePlot")->seriesData(QStringLiteral("learned/spline #1"));
+        QCOMPARE(experience.size(), 20);
+        QVERIFY(experience.back().y() >= experience.front().y());
+        QVERIFY(experience.front().y() > 0);
+
+        const QString summary = m_panel->findChild<QLabel *>(QStringLiteral("learningSummary"))->text();
+        QVERIFY2(summary.contains(QStringLiteral("success 95.0 %")), qPrintable(summary));
+        QVERIFY(summary.contains(QStringLiteral("GI_S 0.882"))); // 15 / 17
+    }
+
+    void exportsCsvAndComparesWithIt()
+    {
+        const QString csv = m_dir.filePath(QStringLiteral("export.csv"));
+        QVERIFY(m_panel->exportCsv(csv));
+        const auto back = LearningCurveCsv::read(csv);
+        QVERIFY2(back, qPrintable(back ? QString() : back.error().toString()));
+        QCOMPARE(back->size(), std::size_t {2});
+        QCOMPARE((*back)[0].points.size(), std::size_t {20});
+        QCOMPARE((*back)[1].strategy, QStringLiteral("fixed"));
+
+        QVERIFY(m_panel->loadComparisonCsv(csv));
+        QVERIFY(m_panel->runKeys().contains(QStringLiteral("csv:0")));
+        QVERIFY(m_panel->comparisonRun());
+        QCOMPARE(m_panel->comparisonRun()->source, LearningCurveRun::Source::Csv);
+        QCOMPARE(plot("learningMovesPlot")->seriesNames(),
+                 (QStringList {"learned/spline #1", "learned/spline (export.csv)"}));
+        QCOMPARE(plot("learningMovesPlot")->seriesData(QStringLiteral("learned/spline (export.csv)")),
+                 plot("learningMovesPlot")->seriesData(QStringLiteral("learned/spline #1")));
+
+        QFile bad(m_dir.filePath(QStringLiteral("bad.csv")));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("run,strategy\n1,learned\n");
+        bad.close();
+        const auto refused = m_panel->loadComparisonCsv(bad.fileName());
+        QVERIFY(!refused);
+        QCOMPARE(refused.error().field, QStringLiteral("part"));
+        QVERIFY(m_panel->findChild<QLabel *>(QStringLiteral("learningStatus"))
+                    ->text()
+                    .contains(QStringLiteral("Cannot load bad.csv")));
+        QCOMPARE(m_panel->comparisonRun()->source, LearningCurveRun::Source::Csv); // kept
+    }
+
+    void exportsEveryPlotAsPngAndSvg()
+    {
+        for (const char *suffix : {"png", "svg"}) {
+            const auto files = m_panel->exportImages(
+                m_dir.filePath(QStringLiteral("curves.%1").arg(QLatin1String(suffix))));
+            QVERIFY2(files, qPrintable(files ? QString() : files.error().toString()));
+            QCOMPARE(files->size(), 5);
+            for (const QString &f : *files) {
+                QVERIFY2(QFileInfo(f).size() > 0, qPrintable(f));
+                QVERIFY(f.endsWith(QLatin1String(suffix)));
+            }
+        }
+        QVERIFY(QFileInfo::exists(m_dir.filePath(QStringLiteral("curves-grading-indices.svg"))));
+        const auto wrong = m_panel->exportImages(m_dir.filePath(QStringLiteral("curves.jpg")));
+        QVERIFY(!wrong);
+        QVERIFY(wrong.error().message.contains(QStringLiteral(".png or .svg")));
+    }
+
+    void refreshKeepsTheSelection()
+    {
+        QVERIFY(m_panel->selectComparison(QStringLiteral("db:21")));
+        {
+            ExperienceStore store(*m_db);
+            auto a = assembly(5, QStringLiteral("fixed"), false, 6, 2); // continues the fixed run
+            QVERIFY(store.persistAssembly(a, nullptr));
+        }
+        QVERIFY(m_panel->refresh());
+        QCOMPARE(m_panel->primaryRun()->firstAssemblyId, 1);
+        QCOMPARE(m_panel->comparisonRun()->points.size(), std::size_t {6});
+        QCOMPARE(plot("learningMovesPlot")->seriesData(QStringLiteral("fixed/spline #21")).size(), 6);
+    }
+
+    void withoutDatabaseOrCell()
+    {
+        LearningCurvesPanel bare {AppContext {}};
+        QVERIFY(bare.storedRuns().empty());
+        QVERIFY(!bare.primaryRun());
+        QVERIFY(bare.findChild<QLabel *>(QStringLiteral("learningStatus"))
+                    ->text()
+                    .contains(QStringLiteral("No database")));
+        QVERIFY(!bare.exportCsv(m_dir.filePath(QStringLiteral("none.csv"))));
+        bare.prepareScreenshot(); // no cell: nothing to run, must not hang
+        QVERIFY(bare.findChild<QLabel *>(QStringLiteral("learningSummary"))
+                    ->text()
+                    .contains(QStringLiteral("No run")));
+    }
+};
+
+QTEST_MAIN(TestLearningCurvesPanel)
+#include "tst_learningcurvespanel.moc"

@@ -1,0 +1,225 @@
+// The assembly controller on the simulated cell (issue 5): phases, termination, stops and the
+// safety of every abort (the shaft retracted, or no motion at all after an e-stop).
+#include "core/assembly/AssemblyController.h"
+#include "core/assembly/FixedStrategy.h"
+#include "core/assembly/LearnedStrategy.h"
+#include "core/device/CancelToken.h"
+#include "core/learning/ExperienceBase.h"
+#include "core/sim/SimulatedRobotLink.h"
+#include "core/sim/SimulatedSensorLink.h"
+
+#include <QTest>
+
+#include <memory>
+
+using namespace sc::core;
+using learning::MoveKind;
+using learning::MoveOutcome;
+using learning::TaskPhase;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// A simulated cell with the part errors given, and a controller on it.
+struct Rig
+{
+    std::shared_ptr<sim::SimulatedCell> cell;
+    std::unique_ptr<sim::SimulatedRobotLink> robot;
+    std::unique_ptr<sim::SimulatedSensorLink> sensor;
+    std::unique_ptr<assembly::ForceReader> forces;
+    std::unique_ptr<assembly::AssemblyController> controller;
+    learning::TuningProfile profile;
+
+    explicit Rig(const sim::PartErrors &errors, bool spline = true,
+                 learning::TuningProfile p = learning::TuningProfile {})
+        : profile(std::move(p))
+    {
+        sim::SimulatedCellConfig c;
+        c.part = spline ? sim::PartProfile::spline() : sim::PartProfile::plain();
+        c.robot.errorsEnabled = false;
+        auto made = sim::SimulatedCell::create(c);
+        if (!made)
+            qFatal("%s", qPrintable(made.error().toString()));
+        cell = std::move(*made);
+        cell->setPartErrors(errors);
+        robot = std::make_unique<sim::SimulatedRobotLink>(cell);
+        sensor = std::make_unique<sim::SimulatedSensorLink>(cell);
+        if (!robot->open() || !sensor->open())
+            qFatal("cannot open the simulated links");
+        forces = std::make_unique<assembly::ForceReader>(*sensor, cell->chain());
+        controller = std::make_unique<assembly::AssemblyController>(*robot, *forces, profile,
+                                                                    assembly::AssemblyGeometry::of(c));
+    }
+};
+
+sim::PartErrors errors(double dxMm, double dyMm, double phaseDeg)
+{
+    sim::PartErrors e;
+    e.dx = dxMm * 1e-3;
+    e.dy = dyMm * 1e-3;
+    e.phase = phaseDeg * kDeg;
+    return e;
+}
+
+/// Checks what every record of every assembly must satisfy.
+void checkRecords(const learning::AssemblyRecord &rec)
+{
+    QVERIFY(!rec.moves.empty());
+    QCOMPARE(rec.moves.front().move.kind, MoveKind::GuardedApproach);
+    for (std::size_t i = 0; i < rec.moves.size(); ++i)
+        QCOMPARE(rec.moves[i].index, int(i));
+}
+
+} // namespace
+
+class TestAssemblyController : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void centredPartGoesStraightIn_data()
+    {
+        QTest::addColumn<bool>("spline");
+        QTest::addColumn<bool>("learned");
+        QTest::newRow("spline, fixed") << true << false;
+        QTest::newRow("spline, learned") << true << true;
+        QTest::newRow("plain, fixed") << false << false;
+        QTest::newRow("plain, learned") << false << true;
+    }
+    void centredPartGoesStraightIn()
+    {
+        QFETCH(bool, spline);
+        QFETCH(bool, learned);
+        Rig rig(errors(0, 0, 0), spline);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy ls(rig.profile, base, 1);
+        assembly::FixedStrategy fs(rig.profile);
+        assembly::AssemblyStrategy &strategy = learned ? static_cast<assembly::AssemblyStrategy &>(ls) : fs;
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        checkRecords(rec);
+        // No fine motion: the approach ends past the chamfers without a contact force.
+        QCOMPARE(rec.moves.front().outcome, MoveOutcome::Progressed);
+        for (const auto &m : rec.moves)
+            QVERIFY(m.move.kind == MoveKind::GuardedApproach || m.move.kind == MoveKind::InsertZ);
+        // Z steps of 0.4 mm (§7.3.1) from the 2 mm the approach ends at to the 25 mm bottom.
+        const int steps = int(rec.moves.size()) - 1;
+        QVERIFY2(steps >= 55 && steps <= 62, qPrintable(QString::number(steps)));
+        // Ended at the bottom (§6.5) with 3× the contact force or the bottom's slope.
+        const auto &last = rec.moves.back();
+        QVERIFY(-last.commanded.z
+                >= rig.cell->config().part.holeDepthM - rig.profile.termination.bottomTolerance);
+        QVERIFY(last.wrench.fz() <= -rig.profile.termination.pointContactForce);
+        QVERIFY(rec.cycleTimeS > 0.0);
+        // Unloaded: out of the hole at the approach height.
+        QVERIFY(rig.cell->reportedPose().z >= 4.9e-3);
+    }
+
+    void faceLandingIsCorrectedLaterally()
+    {
+        // 1.5 mm off in +X: beyond the chamfers (W = 1 mm, Eq. 5.2), so the shaft lands on the face.
+        Rig rig(errors(-1.5, 0, 0), false);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        checkRecords(rec);
+        QCOMPARE(rec.moves.front().outcome, MoveOutcome::Progressed);
+        QCOMPARE(rec.moves[1].phase, TaskPhase::FineMotion);
+        bool lateral = false;
+        for (const auto &m : rec.moves)
+            lateral = lateral || m.move.isTranslation();
+        QVERIFY(lateral);
+    }
+
+    void splinePhaseIsSearched()
+    {
+        // 8° off in phase: teeth on teeth, beyond what the tooth chamfers capture (§5.6).
+        Rig rig(errors(0, 0, 8), true);
+        assembly::FixedStrategy strategy(rig.profile);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        int rotations = 0;
+        for (const auto &m : rec.moves)
+            rotations += m.move.isRotation() ? 1 : 0;
+        QVERIFY(rotations >= 3); // ALGO1's 1° steps, clockwise first
+        QVERIFY(std::abs(rig.cell->partErrors().phase - 8 * kDeg) < 1e-12);
+    }
+
+    void stopRetractsTheShaft_data()
+    {
+        QTest::addColumn<bool>("emergency");
+        QTest::newRow("stop") << false;
+        QTest::newRow("e-stop") << true;
+    }
+    void stopRetractsTheShaft()
+    {
+        QFETCH(bool, emergency);
+        Rig rig(errors(0, 0, 8), true);
+        device::CancelToken stop, eStop;
+        rig.controller->setCancelTokens(&stop, &eStop);
+        int moves = 0;
+        rig.controller->setObserver({[&](const learning::MoveRecord &) {
+                                         // Raise the stop while the assembly is in fine motion.
+                                         if (++moves == 3)
+                                             (emergency ? eStop : stop).cancel();
+                                     },
+                                     {}});
+        assembly::FixedStrategy strategy(rig.profile);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY(!rec.success);
+        if (emergency) {
+            QCOMPARE(rec.abortReason, assembly::AssemblyController::abortEmergencyStop());
+            // Nothing commanded after the e-stop: the last record is the move it interrupted.
+            QCOMPARE(int(rec.moves.size()), 3);
+            QVERIFY(rec.moves.back().outcome != MoveOutcome::Retracted);
+        } else {
+            QCOMPARE(rec.abortReason, assembly::AssemblyController::abortStopped());
+            QCOMPARE(rec.moves.back().outcome, MoveOutcome::Retracted);
+            QVERIFY(rig.cell->reportedPose().z >= 4.9e-3); // out of the hole
+            QVERIFY(!rig.cell->wedged());
+        }
+    }
+
+    void moveLimitAbortsSafely()
+    {
+        learning::TuningProfile p;
+        p.termination.maxMoves = 5;
+        Rig rig(errors(0, 0, 8), true, p);
+        assembly::FixedStrategy strategy(rig.profile);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY(!rec.success);
+        QCOMPARE(rec.abortReason, assembly::AssemblyController::abortMoveLimit());
+        QCOMPARE(rec.moves.back().outcome, MoveOutcome::Retracted);
+        QCOMPARE(int(rec.moves.size()), 6); // five moves and the retract
+        QVERIFY(rig.cell->reportedPose().z >= 4.9e-3);
+    }
+
+    void linkFailureIsReported()
+    {
+        Rig rig(errors(0, 0, 0), true);
+        rig.robot->close();
+        assembly::FixedStrategy strategy(rig.profile);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY(!rec.success);
+        QVERIFY2(rec.abortReason.startsWith(assembly::AssemblyController::abortLink()),
+                 qPrintable(rec.abortReason));
+    }
+
+    void rotationNeverPassesTheLimit()
+    {
+        // A phase no search within ±10° can fix (§6.6): the controller never turns further.
+        Rig rig(errors(0, 0, 25), true);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        for (const auto &m : rec.moves)
+            QVERIFY2(std::abs(m.commanded.theta)
+                         <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9,
+                     qPrintable(QString::number(m.commanded.theta / kDeg)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAssemblyController)
+#include "tst_assemblycontroller.moc"

@@ -1,0 +1,109 @@
+#include "ui/TuningHistograms.h"
+
+#include "calibration/Wrench.h"
+#include "ui/plots/HistogramBins.h"
+#include "ui/plots/PlotWidget.h"
+
+#include <QGridLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sc::ui {
+
+namespace {
+
+using core::learning::kAxes;
+using core::learning::kMaxLevel;
+
+const QString kReadings = QStringLiteral("Readings");
+const QColor kNegativeEdge(0xD5, 0x5E, 0x00);
+const QColor kPositiveEdge(0x00, 0x72, 0xB2);
+
+QString axisName(std::size_t a)
+{
+    return QString::fromLatin1(calibration::Wrench::kAxisNames[a]);
+}
+
+} // namespace
+
+TuningHistograms::TuningHistograms(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("tuningHistograms"));
+    auto *grid = new QGridLayout(this);
+    grid->setContentsMargins(0, 0, 0, 0);
+    for (std::size_t a = 0; a < kAxes; ++a) {
+        auto *p = new plots::PlotWidget(QStringLiteral("histogram_%1").arg(axisName(a)), this);
+        p->setAxisTitles(
+            plots::PlotWidget::axisTitle(axisName(a), a < 3 ? QStringLiteral("N") : QStringLiteral("N·m")),
+            plots::PlotWidget::axisTitle(tr("moves"), QStringLiteral("count")));
+        p->setLegendVisible(false);
+        p->addSeries(kReadings, plots::SeriesStyle::Histogram, QColor(0x56, 0xB4, 0xE9));
+        p->setMinimumSize(220, 160);
+        m_plots[a] = p;
+        grid->addWidget(p, static_cast<int>(a / 3), static_cast<int>(a % 3));
+        m_edges[a] = core::learning::TuningProfile {}.edges[a];
+    }
+    for (std::size_t a = 0; a < kAxes; ++a)
+        redraw(a);
+}
+
+void TuningHistograms::setReadings(const std::array<std::vector<double>, kAxes> &readings)
+{
+    m_readings = readings;
+    for (std::size_t a = 0; a < kAxes; ++a)
+        redraw(a);
+}
+
+void TuningHistograms::setEdges(const std::array<core::learning::AxisEdges, kAxes> &edges)
+{
+    m_edges = edges;
+    for (std::size_t a = 0; a < kAxes; ++a)
+        redraw(a);
+}
+
+void TuningHistograms::redraw(std::size_t a)
+{
+    plots::PlotWidget *p = m_plots[a];
+    // Symmetric range over the edges and 99 % of the readings: a few jam or overload readings
+    // must not squeeze the region where the edges are into one bar.
+    std::vector<double> mags;
+    mags.reserve(m_readings[a].size());
+    for (double v : m_readings[a]) {
+        if (std::isfinite(v))
+            mags.push_back(std::fabs(v));
+    }
+    double span = std::max(m_edges[a].negative.back(), m_edges[a].positive.back());
+    if (!mags.empty()) {
+        const auto k = static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(mags.size() - 1));
+        std::nth_element(mags.begin(), mags.begin() + k, mags.end());
+        span = std::max(span, mags[static_cast<std::size_t>(k)]);
+    }
+    if (!(span > 0.0) || !std::isfinite(span))
+        span = 1.0;
+    span *= 1.15;
+    int beyond = 0;
+    for (double m : mags)
+        beyond += m > span ? 1 : 0;
+    // Short enough for a small plot; the off-scale count goes to the tooltip.
+    p->setTitle(tr("%1, n = %2").arg(axisName(a)).arg(mags.size()));
+    p->setToolTip(
+        tr("%1: %2 readings, %3 beyond the drawn range").arg(axisName(a)).arg(mags.size()).arg(beyond));
+    const QList<double> values(m_readings[a].begin(), m_readings[a].end());
+    const auto bins = plots::HistogramBins::compute(values, kBins, -span, span);
+    p->setHistogram(kReadings, bins.edges, bins.counts);
+    double top = 1.0;
+    for (double c : bins.counts)
+        top = std::max(top, c);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxLevel); ++k) {
+        p->setReferenceLine(QStringLiteral("edge_%1_neg_%2").arg(axisName(a)).arg(k), Qt::Vertical,
+                            -m_edges[a].negative[k], kNegativeEdge);
+        p->setReferenceLine(QStringLiteral("edge_%1_pos_%2").arg(axisName(a)).arg(k), Qt::Vertical,
+                            m_edges[a].positive[k], kPositiveEdge);
+    }
+    p->setXRange(-span, span);
+    p->setYRange(0.0, top * 1.1);
+}
+
+} // namespace sc::ui
