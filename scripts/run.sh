@@ -20,6 +20,8 @@ fi
 echo "== no display found (DISPLAY and WAYLAND_DISPLAY are empty): running the headless job instead"
 echo "-- splinecell-cli db check (the default database, created on first use)"
 "$BUILD_DIR/app/splinecell-cli" db check "$@"
+echo "-- splinecell-cli learn: a simulated production batch of 50 splined shafts (learned strategy, seed 1)"
+"$BUILD_DIR/app/splinecell-cli" learn --assemblies 50 --seed 1 --strategy learned "$@"
 SHOTS="$BUILD_DIR/screenshots"
 echo "-- rendering every panel offscreen to $SHOTS"
 QT_QPA_PLATFORM=offscreen "$BUILD_DIR/app/splinecell" --screenshots "$SHOTS" "$@" 2>/dev/null

@@ -23,6 +23,7 @@
 #include "core/cli/ProfileValidateCommand.h"
 #include "core/cli/ProfileWhatifCommand.h"
 #include "core/cli/ReplayCommand.h"
+#include "core/cli/RunCommand.h"
 #include "core/cli/SimulateProbeCommand.h"
 #include "core/cli/UserAddCommand.h"
 #include "core/cli/UserListCommand.h"
@@ -53,6 +54,7 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<CalibrateGenerateLoadingCommand>());
     c.push_back(std::make_unique<SimulateProbeCommand>());
     c.push_back(std::make_unique<LearnCommand>());
+    c.push_back(std::make_unique<RunCommand>());
     c.push_back(std::make_unique<MeshSimCommand>());
     c.push_back(std::make_unique<EmulateCommand>());
     c.push_back(std::make_unique<ProfileListCommand>());

@@ -1,0 +1,207 @@
+#include "core/cli/RunCommand.h"
+
+#include "core/access/AccountStore.h"
+#include "core/assembly/AssemblyController.h"
+#include "core/assembly/FixedStrategy.h"
+#include "core/assembly/ForceReader.h"
+#include "core/assembly/LearnedStrategy.h"
+#include "core/cli/CampaignReportOutput.h"
+#include "core/cli/CliCredentials.h"
+#include "core/cli/DatabaseOption.h"
+#include "core/cli/ExitCode.h"
+#include "core/device/DaqProtocol.h"
+#include "core/device/SerialRobotLink.h"
+#include "core/device/SerialSensorLink.h"
+#include "core/learning/GradingIndices.h"
+#include "core/profiles/BatchLock.h"
+#include "core/profiles/ProfileStore.h"
+#include "core/sim/ThesisSensor.h"
+#include "core/storage/CalibrationStore.h"
+#include "core/storage/ExperienceStore.h"
+
+#include <unordered_set>
+
+namespace sc::core::cli {
+
+void RunCommand::configure(QCommandLineParser &parser) const
+{
+    parser.addOption({QStringLiteral("robot-port"), QStringLiteral("Serial port of the Adept controller."),
+                      QStringLiteral("PATH")});
+    parser.addOption({QStringLiteral("sensor-port"), QStringLiteral("Serial port of the sensor DAQ."),
+                      QStringLiteral("PATH")});
+    parser.addOption({QStringLiteral("assemblies"), QStringLiteral("Number of assemblies (1..100000)."),
+                      QStringLiteral("N")});
+    parser.addOption({QStringLiteral("strategy"), QStringLiteral("learned (default) or fixed."),
+                      QStringLiteral("learned|fixed"), QStringLiteral("learned")});
+    parser.addOption({QStringLiteral("mode"), QStringLiteral("Sensor DAQ mode: polled (App. B4) or stream."),
+                      QStringLiteral("polled|stream"), QStringLiteral("polled")});
+    parser.addOption({QStringLiteral("robot-baud"), QStringLiteral("Robot baud rate (default 9600)."),
+                      QStringLiteral("BAUD"), QStringLiteral("9600")});
+    parser.addOption({QStringLiteral("sensor-baud"), QStringLiteral("Sensor baud rate (default 115200)."),
+                      QStringLiteral("BAUD"), QStringLiteral("115200")});
+    DatabaseOption::add(parser);
+    CliCredentials::add(parser);
+}
+
+int RunCommand::run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out)
+{
+    if (!positional.isEmpty()) {
+        out.error(QStringLiteral("run: unexpected argument '%1'").arg(positional.first()));
+        return kExitUsage;
+    }
+    for (const char *required : {"robot-port", "sensor-port", "assemblies"}) {
+        if (!parser.isSet(QString::fromLatin1(required))) {
+            out.error(QStringLiteral("run: --%1 is required").arg(QString::fromLatin1(required)));
+            return kExitUsage;
+        }
+    }
+    bool ok = false;
+    const int n = parser.value(QStringLiteral("assemblies")).toInt(&ok);
+    if (!ok || n < 1 || n > 100000) {
+        out.error(QStringLiteral("run: --assemblies '%1' must be a whole number from 1 to 100000")
+                      .arg(parser.value(QStringLiteral("assemblies"))));
+        return kExitUsage;
+    }
+    const QString strategyName = parser.value(QStringLiteral("strategy"));
+    if (strategyName != QLatin1String("learned") && strategyName != QLatin1String("fixed")) {
+        out.error(QStringLiteral("run: --strategy must be 'learned' or 'fixed', not '%1'").arg(strategyName));
+        return kExitUsage;
+    }
+    const auto mode = device::DaqProtocol::parseMode(parser.value(QStringLiteral("mode")));
+    if (!mode) {
+        out.error(QStringLiteral("run: --mode must be polled or stream, not '%1'")
+                      .arg(parser.value(QStringLiteral("mode"))));
+        return kExitUsage;
+    }
+    device::SerialRobotSettings robotSettings;
+    device::SerialSensorSettings sensorSettings;
+    robotSettings.serial.portName = parser.value(QStringLiteral("robot-port"));
+    sensorSettings.serial.portName = parser.value(QStringLiteral("sensor-port"));
+    sensorSettings.mode = *mode;
+    robotSettings.serial.baudRate = parser.value(QStringLiteral("robot-baud")).toInt(&ok);
+    const bool robotBaudOk = ok && robotSettings.serial.baudRate > 0;
+    sensorSettings.serial.baudRate = parser.value(QStringLiteral("sensor-baud")).toInt(&ok);
+    if (!robotBaudOk || !ok || sensorSettings.serial.baudRate <= 0) {
+        out.error(QStringLiteral("run: --robot-baud and --sensor-baud must be positive whole numbers"));
+        return kExitUsage;
+    }
+
+    auto db = DatabaseOption::open(parser, out);
+    if (!db)
+        return kExitFailure;
+    access::AccountStore accounts(*db);
+    auto session = CliCredentials::session(parser, accounts);
+    if (!session) {
+        out.error(session.error());
+        return kExitFailure;
+    }
+    if (auto allowed = session->require(access::Permission::RunProduction); !allowed) {
+        out.error(allowed.error());
+        return kExitFailure;
+    }
+    auto active = profiles::ProfileStore(*db).active();
+    if (!active) {
+        out.error(active.error());
+        return kExitFailure;
+    }
+    const learning::TuningProfile profile = active->profile;
+
+    // The active calibration converts the counts (issue 3); the thesis sensor when none is stored.
+    std::optional<calibration::SensorChain> chain;
+    if (auto cal = storage::CalibrationStore(*db).active(); cal && *cal) {
+        const auto &doc = (*cal)->document;
+        if (doc.elements.size() == calibration::SensorChain::kElements && doc.couplingMatrix) {
+            std::array<calibration::ElementFit, calibration::SensorChain::kElements> fits;
+            std::copy(doc.elements.begin(), doc.elements.end(), fits.begin());
+            if (auto c = calibration::SensorChain::create(fits, *doc.couplingMatrix))
+                chain = *c;
+        }
+    }
+    if (!chain) {
+        auto thesis = sim::ThesisSensor::chain();
+        if (!thesis) {
+            out.error(thesis.error());
+            return kExitFailure;
+        }
+        chain = *thesis;
+    }
+
+    device::SerialRobotLink robot(robotSettings);
+    device::SerialSensorLink sensor(sensorSettings);
+    if (auto opened = robot.open(); !opened) {
+        out.error(QStringLiteral("run: robot: %1").arg(opened.error().toString()));
+        return kExitFailure;
+    }
+    if (auto opened = sensor.open(); !opened) {
+        out.error(QStringLiteral("run: sensor: %1").arg(opened.error().toString()));
+        return kExitFailure;
+    }
+    auto lock = profiles::BatchLock::acquire(
+        *db, QStringLiteral("run: %1 × %2 on %3").arg(strategyName).arg(n).arg(robot.description()));
+    if (!lock) {
+        out.error(lock.error());
+        return kExitFailure;
+    }
+    assembly::ForceReader forces(sensor, *chain);
+    assembly::AssemblyController controller(robot, forces, profile, assembly::AssemblyGeometry {});
+    storage::ExperienceStore store(*db);
+    learning::ExperienceBase base;
+    std::unordered_set<learning::StateKey> visited;
+    if (auto loaded = store.load(base, &visited); !loaded) {
+        out.error(loaded.error());
+        return kExitFailure;
+    }
+    const bool learned = strategyName == QLatin1String("learned");
+    std::unique_ptr<assembly::AssemblyStrategy> strategy;
+    if (learned)
+        strategy = std::make_unique<assembly::LearnedStrategy>(profile, base, profile.startMoves.seed);
+    else
+        strategy = std::make_unique<assembly::FixedStrategy>(profile);
+
+    assembly::Campaign::Report report;
+    int exit = kExitOk;
+    for (int i = 0; i < n; ++i) {
+        learning::AssemblyRecord rec = controller.run(*strategy, i);
+        rec.part = QStringLiteral("spline");
+        const learning::AssemblyTally tally = learning::GradingIndices::tally(i, rec.moves, visited);
+        rec.visitedStates = tally.visitedStates;
+        rec.newStates = tally.newStates;
+        if (auto persisted = store.persistAssembly(rec, learned ? &base : nullptr); !persisted) {
+            out.error(persisted.error());
+            return kExitFailure;
+        }
+        assembly::AssemblyResult r;
+        r.index = i;
+        r.strategy = rec.strategy;
+        r.part = rec.part;
+        r.success = rec.success;
+        r.abortReason = rec.abortReason;
+        r.moves = tally.moves;
+        r.taskMoves = tally.taskMoves;
+        r.visitedStates = tally.visitedStates;
+        r.newStates = tally.newStates;
+        r.cycleTimeS = rec.cycleTimeS;
+        r.oracleMoves = 0; // the real parts' errors are not known
+        r.giS = learning::GradingIndices::giS(tally, profile.gradingExcludeFirst);
+        r.giL = learning::GradingIndices::giL(tally);
+        r.experienceStates = static_cast<std::int64_t>(base.stateCount());
+        r.assemblyId = rec.id;
+        report.assemblies.push_back(r);
+        if (rec.abortReason.startsWith(assembly::AssemblyController::abortLink())) {
+            // The cell is made safe as far as the robot answers; no further part is started.
+            out.error(QStringLiteral("run: assembly %1: %2").arg(i).arg(rec.abortReason));
+            exit = kExitFailure;
+            break;
+        }
+    }
+    report.summary = assembly::CampaignSummary::of(report.assemblies, profile.gradingExcludeFirst);
+    CampaignReportOutput::write(report,
+                                QStringLiteral("%1 strategy on %2 + %3, database %4")
+                                    .arg(strategyName, robot.description(), sensor.description(), db->path()),
+                                profile.gradingExcludeFirst, out);
+    robot.close();
+    sensor.close();
+    return exit;
+}
+
+} // namespace sc::core::cli

@@ -1,0 +1,176 @@
+// `splinecell-cli run` over real pseudo-terminals against `splinecell-cli emulate` (issue 6):
+// whole assemblies over serial with the `learn` report, and faults injected mid-assembly — a
+// clear error, the shaft retracted when the robot still answers, no hang, the database
+// consistent.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QSqlRecord>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+/// The emulator, serving both protocols on pseudo-terminals in @p dir until destroyed.
+class Emulator
+{
+public:
+    Emulator(const QString &dir, const QString &fault)
+        : m_robot(dir + QStringLiteral("/robot"))
+        , m_sensor(dir + QStringLiteral("/sensor"))
+    {
+        QStringList args {QStringLiteral("emulate"), QStringLiteral("--robot-link"), m_robot,
+                          QStringLiteral("--sensor-link"), m_sensor};
+        if (!fault.isEmpty())
+            args << QStringLiteral("--fault") << fault;
+        m_process.setProcessChannelMode(QProcess::MergedChannels);
+        m_process.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
+    }
+    ~Emulator()
+    {
+        m_process.write("quit\n");
+        m_process.closeWriteChannel();
+        if (!m_process.waitForFinished(5000)) {
+            m_process.kill();
+            m_process.waitForFinished();
+        }
+    }
+    bool serving()
+    {
+        QByteArray seen;
+        for (int i = 0; i < 200 && !seen.contains("serving"); ++i) {
+            m_process.waitForReadyRead(50);
+            seen += m_process.readAll();
+        }
+        return seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
+    }
+    QString robot() const { return m_robot; }
+    QString sensor() const { return m_sensor; }
+
+private:
+    QString m_robot;
+    QString m_sensor;
+    QProcess m_process;
+};
+
+Run cli(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
+    if (!p.waitForFinished(300000)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+/// Rows of a query on @p path, through a connection of this test.
+QList<QVariantList> rows(const QString &path, const QString &sql)
+{
+    QList<QVariantList> out;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("runcli"));
+        db.setDatabaseName(path);
+        if (db.open()) {
+            QSqlQuery q(sql, db);
+            while (q.next()) {
+                QVariantList r;
+                for (int i = 0; i < q.record().count(); ++i)
+                    r << q.value(i);
+                out << r;
+            }
+        }
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("runcli"));
+    return out;
+}
+
+} // namespace
+
+class TestRunCli : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void assembliesOverSerial()
+    {
+        QTemporaryDir dir;
+        Emulator emulator(dir.path(), {});
+        QVERIFY(emulator.serving());
+        const QString db = dir.filePath(QStringLiteral("run.db"));
+        const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
+                           QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
+                           QStringLiteral("2"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        const QJsonArray list = doc.value(QStringLiteral("assemblies")).toArray();
+        QCOMPARE(list.size(), 2);
+        for (const auto &v : list) {
+            const QJsonObject a = v.toObject();
+            QVERIFY2(a.value(QStringLiteral("success")).toBool(),
+                     qPrintable(a.value(QStringLiteral("abort_reason")).toString()));
+            QVERIFY(a.value(QStringLiteral("moves")).toInt() >= 2);
+        }
+        QVERIFY(doc.value(QStringLiteral("summary")).toObject().contains(QStringLiteral("gi_s")));
+        QCOMPARE(rows(db, QStringLiteral("SELECT COUNT(*) FROM assemblies")).value(0).value(0).toInt(), 2);
+    }
+
+    void faultMidAssembly_data()
+    {
+        QTest::addColumn<QString>("fault");
+        QTest::addColumn<bool>("robotAnswers");
+        // Units: robot commands received / sensor polls answered (core/device/PROTOCOLS.md).
+        QTest::newRow("sensor unplugged") << "disconnect:sensor:at=15" << true;
+        QTest::newRow("sensor stalls") << "stall:sensor:at=15,ms=1500" << true;
+        QTest::newRow("sensor garbage") << "garbage:sensor:at=15,count=40" << true;
+        QTest::newRow("robot unplugged") << "disconnect:robot:at=80" << false;
+    }
+    void faultMidAssembly()
+    {
+        QFETCH(QString, fault);
+        QFETCH(bool, robotAnswers);
+        QTemporaryDir dir;
+        Emulator emulator(dir.path(), fault);
+        QVERIFY(emulator.serving());
+        const QString db = dir.filePath(QStringLiteral("fault.db"));
+        const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
+                           QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
+                           QStringLiteral("3"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        // A clear error and no hang.
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("link failure"), r.err.constData());
+        // The database is consistent: integrity, and every stored assembly has all its moves.
+        QCOMPARE(rows(db, QStringLiteral("PRAGMA integrity_check")).value(0).value(0).toString(),
+                 QStringLiteral("ok"));
+        const auto aborted = rows(
+            db, QStringLiteral("SELECT id FROM assemblies WHERE success = 0 ORDER BY id DESC LIMIT 1"));
+        QCOMPARE(aborted.size(), 1);
+        const int id = aborted[0][0].toInt();
+        const auto moves
+            = rows(db,
+                   QStringLiteral("SELECT move_index, outcome FROM assembly_moves WHERE assembly_id = %1 "
+                                  "ORDER BY move_index")
+                       .arg(id));
+        QVERIFY(!moves.isEmpty());
+        for (int i = 0; i < moves.size(); ++i)
+            QCOMPARE(moves[i][0].toInt(), i);
+        if (robotAnswers)
+            QCOMPARE(moves.last()[1].toInt(), 4); // MoveOutcome::Retracted: the shaft is out
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRunCli)
+#include "tst_runcli.moc"
