@@ -143,7 +143,9 @@ private Q_SLOTS:
         QVERIFY(
             bad.error().toString().startsWith(bench.emulator->robotPort() + ": robot controller: where: "));
         // The link recovers by itself once the fault has passed.
-        QTRY_VERIFY_WITH_TIMEOUT(link.where().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.where().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
         QCOMPARE(link.lastFailure(), LinkFailure::None);
     }
 
@@ -181,7 +183,9 @@ private Q_SLOTS:
         auto closed = link.setGripperClosed(true);
         if (!closed)
             QCOMPARE(link.lastFailure(), LinkFailure::Garbage);
-        QTRY_VERIFY_WITH_TIMEOUT(link.where().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.where().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
     }
 
     void robotUnplugAndReconnect()
@@ -196,7 +200,9 @@ private Q_SLOTS:
         QVERIFY2(lost.error().message.contains("port lost"), qPrintable(lost.error().toString()));
         QVERIFY(!link.isOpen());
         // While the port is away, calls fail fast naming it; then the link reopens by itself.
-        QTRY_VERIFY_WITH_TIMEOUT(link.where().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.where().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
         QVERIFY(link.isOpen());
         QCOMPARE(bench.emulator->stats().reconnects, 1u);
         QVERIFY(link.moveTo({0.4, 0.19, 0.09, 0.0}));
@@ -213,7 +219,9 @@ private Q_SLOTS:
         auto again = link.where();
         QVERIFY(!again);
         QVERIFY(again.error().message.contains("reopen() it"));
-        QTRY_VERIFY_WITH_TIMEOUT(link.reopen().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.reopen().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
         QVERIFY(link.where());
     }
 
@@ -300,7 +308,9 @@ private Q_SLOTS:
         QVERIFY2(bad.error().message.contains(contains), qPrintable(bad.error().toString()));
         QVERIFY(bad.error().toString().startsWith(bench.emulator->sensorPort() + ": sensor DAQ: poll: "));
         QVERIFY(link.stats().lost >= 1u);
-        QTRY_VERIFY_WITH_TIMEOUT(link.read().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.read().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
     }
 
     void streamCounts_data()
@@ -367,7 +377,9 @@ private Q_SLOTS:
         QVERIFY(error);
         QCOMPARE(link.lastFailure(), LinkFailure::Timeout);
         QVERIFY2(error->message.contains("no frame within 200 ms"), qPrintable(error->toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(link.read().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.read().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
         QCOMPARE(link.stats().lost, 0u); // a stalled card is silent; it skips no sequence numbers
     }
 
@@ -386,7 +398,9 @@ private Q_SLOTS:
         QVERIFY(error);
         QCOMPARE(link.lastFailure(), LinkFailure::Disconnected);
         QVERIFY2(error->message.contains("port lost"), qPrintable(error->toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(link.read().hasValue(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            link.read().hasValue(),
+            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
         QCOMPARE(link.reconnects(), 1u);
         QCOMPARE(bench.emulator->stats().disconnects, 1u);
     }

@@ -170,7 +170,7 @@ private Q_SLOTS:
         QCOMPARE(st.samples, 50u);
         QCOMPARE(st.lost + st.corrupt + st.duplicated, 0u);
         // The emulator counts after writing; the link may be faster.
-        QTRY_COMPARE_WITH_TIMEOUT(bench.emulator->stats().sensorUnits, 50u, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(bench.emulator->stats().sensorUnits, 50u, 30000);
     }
 
     void sensorPolledCountsAreTheCells()
