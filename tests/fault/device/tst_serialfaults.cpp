@@ -143,9 +143,12 @@ private Q_SLOTS:
         QVERIFY(
             bad.error().toString().startsWith(bench.emulator->robotPort() + ": robot controller: where: "));
         // The link recovers by itself once the fault has passed.
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.where().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.where().hasValue()), 60000);
+        }
         QCOMPARE(link.lastFailure(), LinkFailure::None);
     }
 
@@ -183,9 +186,12 @@ private Q_SLOTS:
         auto closed = link.setGripperClosed(true);
         if (!closed)
             QCOMPARE(link.lastFailure(), LinkFailure::Garbage);
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.where().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.where().hasValue()), 60000);
+        }
     }
 
     void robotUnplugAndReconnect()
@@ -200,9 +206,12 @@ private Q_SLOTS:
         QVERIFY2(lost.error().message.contains("port lost"), qPrintable(lost.error().toString()));
         QVERIFY(!link.isOpen());
         // While the port is away, calls fail fast naming it; then the link reopens by itself.
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.where().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.where().hasValue()), 60000);
+        }
         QVERIFY(link.isOpen());
         QCOMPARE(bench.emulator->stats().reconnects, 1u);
         QVERIFY(link.moveTo({0.4, 0.19, 0.09, 0.0}));
@@ -219,9 +228,12 @@ private Q_SLOTS:
         auto again = link.where();
         QVERIFY(!again);
         QVERIFY(again.error().message.contains("reopen() it"));
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.reopen().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.reopen().hasValue()), 60000);
+        }
         QVERIFY(link.where());
     }
 
@@ -308,9 +320,12 @@ private Q_SLOTS:
         QVERIFY2(bad.error().message.contains(contains), qPrintable(bad.error().toString()));
         QVERIFY(bad.error().toString().startsWith(bench.emulator->sensorPort() + ": sensor DAQ: poll: "));
         QVERIFY(link.stats().lost >= 1u);
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.read().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.read().hasValue()), 60000);
+        }
     }
 
     void streamCounts_data()
@@ -377,9 +392,12 @@ private Q_SLOTS:
         QVERIFY(error);
         QCOMPARE(link.lastFailure(), LinkFailure::Timeout);
         QVERIFY2(error->message.contains("no frame within 200 ms"), qPrintable(error->toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.read().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.read().hasValue()), 60000);
+        }
         QCOMPARE(link.stats().lost, 0u); // a stalled card is silent; it skips no sequence numbers
     }
 
@@ -398,9 +416,12 @@ private Q_SLOTS:
         QVERIFY(error);
         QCOMPARE(link.lastFailure(), LinkFailure::Disconnected);
         QVERIFY2(error->message.contains("port lost"), qPrintable(error->toString()));
-        QTRY_VERIFY_WITH_TIMEOUT(
-            link.read().hasValue(),
-            60000); // generous: each try blocks up to a response timeout, and CI runs tests side by side
+        {
+            // The expression talks to the link: latch the first success, or QTRY's re-checks
+            // would make more calls than the recovery under test.
+            bool recovered = false;
+            QTRY_VERIFY_WITH_TIMEOUT((recovered = recovered || link.read().hasValue()), 60000);
+        }
         QCOMPARE(link.reconnects(), 1u);
         QCOMPARE(bench.emulator->stats().disconnects, 1u);
     }

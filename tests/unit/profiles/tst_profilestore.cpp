@@ -130,7 +130,9 @@ private Q_SLOTS:
         QVERIFY(store.activate(QStringLiteral("line-3"), std::nullopt, engineer()));
         QCOMPARE(store.active()->info.version, 2);
         int activeRows = 0;
-        for (const auto &i : *store.list())
+        const auto listed = store.list(); // keep the Expected alive for the loop
+        QVERIFY(listed);
+        for (const auto &i : *listed)
             activeRows += i.active ? 1 : 0;
         QCOMPARE(activeRows, 1);
 
