@@ -29,6 +29,9 @@ constexpr double kTorsionRangeNm
     = 0.9 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
 constexpr double kTorsionLimitNm
     = 0.6 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
+// A rise of a tenth of the range during one guarded insertion is the teeth winding the spring.
+constexpr double kTorsionRiseNm
+    = 0.1 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
 
 } // namespace
 
@@ -65,6 +68,7 @@ Observation AssemblyController::observationOf(const calibration::Wrench &w, cons
     o.e = m_weights.evaluate(o.state);
     o.compressed = w.fz() <= -0.5 * m_profile.termination.pointContactForce;
     o.thresholdCrossed = thresholdCrossed(w);
+    o.splined = m_geometry.splined;
     return o;
 }
 
@@ -162,6 +166,13 @@ calibration::Expected<Observation> AssemblyController::execute(const Move &move,
 {
     advanced = false;
     const cell::Pose from = before.commanded;
+    if ((move.kind == MoveKind::GuardedInsert || move.kind == MoveKind::InsertZ)
+        && before.wrench.fz() <= m_profile.fz.lower) {
+        // Already pressing at the Fz threshold: the PCD may be at the end of its axial float, where
+        // one more step down meets the hard stop and dislocates the springs (§4.3 item 7) before
+        // any guard can look. Refused, not made: the strategy has to relieve the load first.
+        return before;
+    }
     if (move.kind == MoveKind::GuardedInsert || move.kind == MoveKind::GuardedApproach) {
         const bool approach = move.kind == MoveKind::GuardedApproach;
         cell::Pose target = from;
@@ -196,8 +207,12 @@ calibration::Expected<Observation> AssemblyController::execute(const Move &move,
             if (approach)
                 return o->wrench.fz() <= -contact || thresholdCrossed(o->wrench)
                     || std::abs(o->wrench.mz()) >= kTorsionLimitNm;
-            return thresholdCrossed(o->wrench) || std::abs(o->wrench.mz()) >= kTorsionLimitNm || atBottom(*o)
-                || m_dislocated;
+            // Torsion stops the insertion when it is being wound up, not when it already was: a
+            // shaft that meshed keeps the spring's wound torque all the way down (§6.6).
+            const double mz = std::abs(o->wrench.mz());
+            const bool winding = mz >= kTorsionRangeNm
+                || (mz >= kTorsionLimitNm && mz >= std::abs(before.wrench.mz()) + kTorsionRiseNm);
+            return thresholdCrossed(o->wrench) || winding || atBottom(*o) || m_dislocated;
         };
         auto result = m_robot.guardedMoveTo(target, step, m_profile.increments.theta, guard);
         if (!result)

@@ -22,6 +22,8 @@ struct AssemblyGeometry
     double insertGuardStepM = 0.2e-3;
     /// PCD axial stiffness, N/m: 84 lb/in (Table IV). Tells depth gained from compression taken.
     double pcdAxialStiffness = 84.0 * 4.4482216152605 / 0.0254;
+    /// A splined pair: the phase has to be found (a plain shaft turns for nothing).
+    bool splined = true;
 
     /// @brief The geometry of the simulated cell @p config (nominal values only).
     static AssemblyGeometry of(const sim::SimulatedCellConfig &config);

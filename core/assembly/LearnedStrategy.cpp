@@ -12,10 +12,18 @@ using learning::MoveOutcome;
 namespace {
 /// Lateral level (Fx, Fy, Mx, My) from which the insertion corrects before it goes on.
 constexpr int kCorrectFromLevel = 2;
+/// Failed corrective moves in fine motion after which the spiral search takes over. Our choice:
+/// the two sizes of both signs of one axis and the rotation pair.
+constexpr int kFineFailureBudget = 6;
 
 learning::TaskPhase phase(const Observation &o)
 {
     return o.state.phase;
+}
+
+bool lateralQuiet(const learning::State &s)
+{
+    return s.level(0) == 0 && s.level(1) == 0 && s.level(3) == 0 && s.level(4) == 0;
 }
 } // namespace
 
@@ -40,6 +48,11 @@ void LearnedStrategy::beginAssembly(int)
     m_exhaustedSigns = 0;
     m_rotating.reset();
     m_spiral.reset();
+    m_probes = 0;
+    m_probeSign = 0;
+    m_probing = false;
+    m_spiralling = false;
+    m_fineFailures = 0;
 }
 
 void LearnedStrategy::restarted()
@@ -95,18 +108,57 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         return std::max(
             {now.state.magnitude(0), now.state.magnitude(1), now.state.magnitude(3), now.state.magnitude(4)});
     };
+    if (phase == learning::TaskPhase::FineMotion && (m_spiralling || m_fineFailures >= kFineFailureBudget)) {
+        // The corrective moves keep failing (or the spiral has begun): the hole was missed, and a
+        // systematic search finds it where state-by-state corrections wander (§5.6, Fig. 5.9).
+        // It searches at the nominal phase: the probes turned away from it.
+        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        if (!m_spiralling && at != 0) {
+            m_spiralling = true;
+            return Move(at > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta,
+                        std::min(std::abs(at), Move::kMaxSteps));
+        }
+        if (auto m = m_spiral.next()) {
+            m_spiralling = true;
+            return m;
+        }
+        return std::nullopt;
+    }
     if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed
         && lateralLevel() < kCorrectFromLevel) {
         // Below every threshold and with little side load the insertion goes on (§6.5): by
         // steps, or by the free insertion an example taught. A side load of level 2 or more is
         // corrected first: the tilt it means is how a two-point contact and a wedge begin (§5.1).
+        // The free insertion is one guarded command that stops at the thresholds itself; steps
+        // only where it has already stalled in this state during this assembly.
         m_search = {};
-        if (const auto c = m_experience.lookup(key); c && c->move.isAxial() && !failedIn(key, c->move))
-            return c->move;
-        if (const auto c = m_experience.lookup(key);
-            c && c->move.kind == MoveKind::GuardedInsert && !failedIn(key, c->move))
-            return c->move;
+        if (!failedIn(key, Move(MoveKind::GuardedInsert)))
+            return Move(MoveKind::GuardedInsert);
         return Move(MoveKind::InsertZ);
+    }
+    if (now.splined && phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0
+        && lateralLevel() < kCorrectFromLevel && m_probes < 2) {
+        // Teeth resting on teeth: no force says which way to turn (no Mz), and the side loads are
+        // too small to mean a missed hole. Probe near both ends of the permitted rotation first:
+        // with the tooth-chamfer capture (±4.6° for the default spline) the two probes and the
+        // nominal phase cover the whole ±10° (§6.6) in at most two commands; the finer rotation
+        // search of §5.6 follows only when they do not.
+        int sign = m_profile.rotation.positiveFirst ? 1 : -1;
+        if (const auto c = m_experience.lookup(key); c && c->move.isRotation())
+            sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
+        if (m_probes == 1)
+            sign = -m_probeSign;
+        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        const int target = sign * std::max(1, m_limitSteps - 2);
+        const int steps = std::clamp(std::abs(target - at), 1, Move::kMaxSteps);
+        m_probeSign = sign;
+        if (++m_probes == 2)
+            m_exhaustedSigns = 3; // both ends probed: the finer search would turn over the same range
+        if (target != at) {
+            m_probing = true;
+            m_rotating.reset();
+            return Move(target > at ? MoveKind::PlusTheta : MoveKind::MinusTheta, steps);
+        }
     }
     if (!m_search.active) {
         if (const auto c = m_experience.lookup(key); c && !failedIn(key, c->move)) {
@@ -155,8 +207,10 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
     }
     // The tree is spent in this state: the spiral search (§5.6).
     if (phase != learning::TaskPhase::Insertion) {
-        if (auto m = m_spiral.next())
+        if (auto m = m_spiral.next()) {
+            m_spiralling = true;
             return m;
+        }
     }
     return std::nullopt;
 }
@@ -166,6 +220,29 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
 {
     if (m_undoing) {
         m_undoing = false; // back where the search started: go on with its tree
+        return;
+    }
+    if (m_spiralling) {
+        // A probe point of the spiral: not a corrective move to judge or undo; the path goes on
+        // until the shaft drops in (the phase changes) or the spiral ends.
+        if (phase(after) != learning::TaskPhase::FineMotion || !after.compressed) {
+            m_spiralling = false;
+        } else if (after.splined && move.isTranslation() && lateralQuiet(after.state)) {
+            // Held up with no side load after a spiral step: on the teeth over the hole, perhaps
+            // at the wrong phase. Probe the phase again before going on with the spiral.
+            m_spiralling = false;
+            m_probes = 0;
+            m_fineFailures = kFineFailureBudget - 2;
+        }
+        return;
+    }
+    if (outcome == MoveOutcome::Failed && phase(before) == learning::TaskPhase::FineMotion)
+        ++m_fineFailures;
+    if (m_probing) {
+        m_probing = false; // the next probe, or what the new state says, is decided in nextMove
+        if (after.state == before.state)
+            return;
+        m_search = {};
         return;
     }
     const learning::StateKey origin = m_search.active ? m_search.origin : before.state.key();

@@ -55,6 +55,11 @@ private:
     int m_limitSteps = 10; ///< rotation limit in θ increments
     int m_exhaustedSigns = 0; ///< bit 0: + side searched to the limit, bit 1: − side
     std::optional<learning::Move> m_rotating; ///< the rotation search in progress
+    int m_probes = 0; ///< rotation probes made on teeth-on-teeth this assembly (at most 2)
+    int m_probeSign = 0; ///< the way of the last probe
+    bool m_probing = false; ///< the move in progress is a probe
+    bool m_spiralling = false; ///< the spiral search is under way
+    int m_fineFailures = 0; ///< failed corrective moves in fine motion this assembly
 
     struct Search
     {

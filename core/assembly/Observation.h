@@ -20,6 +20,7 @@ struct Observation
     double rotationRad = 0.0; ///< commanded θ minus the nominal θ of the hole
     bool compressed = false; ///< Fz at or beyond the contact level: the shaft is held up
     bool thresholdCrossed = false; ///< a force threshold of the profile is crossed (§7.3.1)
+    bool splined = true; ///< the part has a spline phase to find (AssemblyGeometry::splined)
 };
 
 } // namespace sc::core::assembly

@@ -1,5 +1,7 @@
 #include "core/assembly/OracleMoves.h"
 
+#include "core/learning/Move.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,7 +50,9 @@ OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const s
         double p = std::remainder(errors.phase, pitch); // −pitch/2 … pitch/2
         const double capture = captureAngleRad(part);
         if (std::abs(p) > capture) {
-            const double step = profile.increments.theta * largest;
+            // One command turns up to Move::kMaxSteps increments: the rotation searches jump
+            // that far (to the other side of the limit), so the oracle may too.
+            const double step = profile.increments.theta * learning::Move::kMaxSteps;
             b.rotation = static_cast<int>(std::ceil((std::abs(p) - capture) / step - 1e-9));
         }
     }

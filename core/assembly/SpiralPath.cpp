@@ -9,8 +9,13 @@ using learning::Move;
 using learning::MoveKind;
 
 SpiralPath::SpiralPath(const learning::TuningProfile &profile)
-    : m_maxLeg(
-        std::max(1, static_cast<int>(std::lround(2.0 * profile.spiral.maxRadius / profile.increments.xy))))
+    : m_stepIncrements(std::clamp(
+        static_cast<int>(std::lround(profile.spiral.arcStep / profile.increments.xy)), 1, Move::kMaxSteps))
+    // One leg more than the diameter: the last leg closes the square around the disc.
+    , m_maxLeg(1
+               + std::max(1,
+                          static_cast<int>(std::lround(2.0 * profile.spiral.maxRadius
+                                                       / (m_stepIncrements * profile.increments.xy)))))
 { }
 
 void SpiralPath::reset()
@@ -28,7 +33,7 @@ std::optional<Move> SpiralPath::next()
         return std::nullopt;
     static constexpr MoveKind kDirections[4]
         = {MoveKind::PlusX, MoveKind::PlusY, MoveKind::MinusX, MoveKind::MinusY};
-    const Move m(kDirections[m_direction]);
+    const Move m(kDirections[m_direction], m_stepIncrements);
     ++m_probes;
     if (++m_inLeg >= m_leg) {
         m_inLeg = 0;

@@ -59,7 +59,10 @@ struct RotationSearch
 struct SpiralSearch
 {
     double pitch = calibration::units::mm(0.5); ///< radial growth per turn = the X/Y increment (§7.3.1)
-    double arcStep = calibration::units::mm(0.5); ///< path length between probes = the X/Y increment
+    /// Path length between probes. Our choice: two X/Y increments, 1 mm, under √2 × the 1.025 mm capture
+    /// radius of the default spline (chamfers + half the clearance), so the square spiral's probe points
+    /// cannot step over the hole.
+    double arcStep = calibration::units::mm(1.0);
     double maxRadius = calibration::units::mm(2.0); ///< our choice: 4 turns of 0.5 mm
     double setMoveY
         = calibration::units::mm(5.0); ///< ALGO1 `SEND(0,5,0,…)` "move in y" after the search (App. G)
@@ -149,14 +152,18 @@ struct TuningProfile
     /// Fig. 6.5 is not legible in our copy; §6.7 gives three readings: Fz = −10 N → level 2, Fz = +8 N → 0,
     /// Mz = −0.15 N·m → 4. Fz compression in 5 N regions (§7.3.1 range 0…−30 N in 6 regions) gives the first,
     /// tension regions starting at the +10 N threshold give the second, Mz regions of 0.035 N·m the third.
-    /// Fx/Fy: 6 regions with level 5 at the ±10 N threshold (§7.3.1). Mx/My: our choice, the Fx/Fy edges at a
-    /// 50 mm lever.
+    /// Fx/Fy: 6 regions with level 5 at the ±10 N threshold (§7.3.1), 2 N apart above 4 N. Mx/My: our choice,
+    /// 0.1 N·m apart (the Fx/Fy edges at a 50 mm lever) above 0.2 N·m. The first edge of each (1 N, 0.05 N·m)
+    /// is lower, our reading: a shaft resting on the hole's face at the approach's 10 N stop reads about
+    /// 0.1 N·m about the axis across its offset (10 N at the 10 mm rim) and a tooth chamfer 1–2 N sideways,
+    /// so level 1 says which way the hole is; the simulated noise (Table IIA; about 0.1 N and 0.007 N·m RMS)
+    /// stays well below both.
     std::array<AxisEdges, kAxes> edges {
-        AxisEdges {{2.0, 4.0, 6.0, 8.0, 10.0}, {2.0, 4.0, 6.0, 8.0, 10.0}}, // Fx, N
-        AxisEdges {{2.0, 4.0, 6.0, 8.0, 10.0}, {2.0, 4.0, 6.0, 8.0, 10.0}}, // Fy, N
+        AxisEdges {{1.0, 4.0, 6.0, 8.0, 10.0}, {1.0, 4.0, 6.0, 8.0, 10.0}}, // Fx, N
+        AxisEdges {{1.0, 4.0, 6.0, 8.0, 10.0}, {1.0, 4.0, 6.0, 8.0, 10.0}}, // Fy, N
         AxisEdges {{5.0, 10.0, 15.0, 20.0, 25.0}, {10.0, 20.0, 30.0, 40.0, 50.0}}, // Fz, N
-        AxisEdges {{0.1, 0.2, 0.3, 0.4, 0.5}, {0.1, 0.2, 0.3, 0.4, 0.5}}, // Mx, N·m
-        AxisEdges {{0.1, 0.2, 0.3, 0.4, 0.5}, {0.1, 0.2, 0.3, 0.4, 0.5}}, // My, N·m
+        AxisEdges {{0.05, 0.2, 0.3, 0.4, 0.5}, {0.05, 0.2, 0.3, 0.4, 0.5}}, // Mx, N·m
+        AxisEdges {{0.05, 0.2, 0.3, 0.4, 0.5}, {0.05, 0.2, 0.3, 0.4, 0.5}}, // My, N·m
         AxisEdges {{0.035, 0.07, 0.105, 0.14, 0.175}, {0.035, 0.07, 0.105, 0.14, 0.175}}, // Mz, N·m
     };
 

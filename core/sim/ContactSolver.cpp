@@ -338,10 +338,24 @@ void ContactSolver::solve(const PoseQuery &query, PoseSolution &out) const
         warm = out;
         local.warm = &warm;
     }
-    solveInto(local, out);
+    solveInto(local, out, kDefaultTrustM, kDefaultIterations);
+    if (!out.converged && local.warm) {
+        // Contacts are piecewise linear: from the last equilibrium a full Newton step can land on
+        // a far branch (a chamfer switching to a face) and stall there. Again from the same start,
+        // with short steps only: slower, but it follows the branch the shaft is on. (A cold start
+        // would not do: it may put a shaft that rests on the face inside the bore.)
+        PoseSolution careful;
+        solveInto(local, careful, 0.2 * kDefaultTrustM, 400);
+        if (careful.converged)
+            out = careful;
+    }
+    // An iteration that did not converge is no load: only an equilibrium can exceed a capacity.
+    if (!out.converged)
+        out.overCapacity = false;
 }
 
-void ContactSolver::solveInto(const PoseQuery &query, PoseSolution &out) const
+void ContactSolver::solveInto(const PoseQuery &query, PoseSolution &out, double initialTrustM,
+                              int maxIterations) const
 {
     out = PoseSolution {};
     const Geometry g {m_r, m_rb, m_hs, m_shChLen, m_R, m_wh, m_hh, m_chLen, m_lg, m_len, m_mu};
@@ -460,15 +474,15 @@ void ContactSolver::solveInto(const PoseQuery &query, PoseSolution &out) const
     }
     double norm = residualNorm(ev, m_lg);
     int it = 0;
-    constexpr int kMaxIterations = 60;
-    constexpr int kFullSteps = 4; // piecewise-linear contacts: plain Newton first, then damped
-    constexpr double kTrust = 0.25e-3;
-    double trust = kTrust;
+    // Piecewise-linear contacts: plain Newton first, then damped (the careful retry damps from
+    // the start).
+    const int fullSteps = initialTrustM < kDefaultTrustM ? 0 : 4;
+    double trust = initialTrustM;
     constexpr double kTolerance = 1e-6;
     Eval spare;
     Eval *cur = &ev;
     Eval *next = &spare;
-    while (norm > kTolerance && it < kMaxIterations) {
+    while (norm > kTolerance && it < maxIterations) {
         ++it;
         double dx[3];
         const double rhs[3] = {-cur->r[0], -cur->r[1], -cur->r[2]};
@@ -495,16 +509,16 @@ void ContactSolver::solveInto(const PoseQuery &query, PoseSolution &out) const
                 trial[i] = q[i] + step * dx[i];
             evaluate(g, pl, trial, *next);
             nextNorm = residualNorm(*next, m_lg);
-            if (nextNorm < norm || it <= kFullSteps)
+            if (nextNorm < norm || it <= fullSteps)
                 break;
             step *= 0.5;
         }
         // Grow the region while limited steps succeed (long, smooth travel), shrink it when the
         // step had to be cut back (contacts switching).
         if (step < firstStep)
-            trust = std::max(0.25 * kTrust, 0.5 * trust);
+            trust = std::max(0.25 * initialTrustM, 0.5 * trust);
         else if (limited && nextNorm < norm)
-            trust = std::min(64.0 * kTrust, 2.0 * trust);
+            trust = std::min(64.0 * initialTrustM, 2.0 * trust);
         for (int i = 0; i < 3; ++i)
             q[i] = trial[i];
         std::swap(cur, next);

@@ -94,7 +94,10 @@ public:
 
 private:
     ContactSolver(const PartProfile &part, const PcdProfile &pcd);
-    void solveInto(const PoseQuery &query, PoseSolution &out) const;
+    /// Trust region of a Newton step (tip travel) and the iteration budget of a normal solve.
+    static constexpr double kDefaultTrustM = 0.25e-3;
+    static constexpr int kDefaultIterations = 60;
+    void solveInto(const PoseQuery &query, PoseSolution &out, double initialTrustM, int maxIterations) const;
 
     PartProfile m_part;
     PcdProfile m_pcd;

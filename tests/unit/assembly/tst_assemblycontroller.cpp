@@ -101,11 +101,17 @@ private Q_SLOTS:
         checkRecords(rec);
         // No fine motion: the approach ends past the chamfers without a contact force.
         QCOMPARE(rec.moves.front().outcome, MoveOutcome::Progressed);
-        for (const auto &m : rec.moves)
-            QVERIFY(m.move.kind == MoveKind::GuardedApproach || m.move.kind == MoveKind::InsertZ);
-        // Z steps of 0.4 mm (§7.3.1) from the 2 mm the approach ends at to the 25 mm bottom.
-        const int steps = int(rec.moves.size()) - 1;
-        QVERIFY2(steps >= 55 && steps <= 62, qPrintable(QString::number(steps)));
+        if (learned) {
+            // Nothing in the way: the free insertion is one guarded command (§5.7).
+            QCOMPARE(int(rec.moves.size()), 2);
+            QCOMPARE(rec.moves[1].move.kind, MoveKind::GuardedInsert);
+        } else {
+            for (const auto &m : rec.moves)
+                QVERIFY(m.move.kind == MoveKind::GuardedApproach || m.move.kind == MoveKind::InsertZ);
+            // ALGO1's Z steps of 0.4 mm (§7.3.1) from the 2 mm the approach ends at to the 25 mm bottom.
+            const int steps = int(rec.moves.size()) - 1;
+            QVERIFY2(steps >= 55 && steps <= 62, qPrintable(QString::number(steps)));
+        }
         // Ended at the bottom (§6.5) with 3× the contact force or the bottom's slope.
         const auto &last = rec.moves.back();
         QVERIFY(-last.commanded.z
@@ -145,6 +151,84 @@ private Q_SLOTS:
             rotations += m.move.isRotation() ? 1 : 0;
         QVERIFY(rotations >= 3); // ALGO1's 1° steps, clockwise first
         QVERIFY(std::abs(rig.cell->partErrors().phase - 8 * kDeg) < 1e-12);
+    }
+
+    void teethOnTeethAreProbedAtBothEnds_data()
+    {
+        QTest::addColumn<double>("phaseDeg");
+        // Beyond the tooth-chamfer capture (±4.6° for the default spline) on either side.
+        QTest::newRow("+8°") << 8.0;
+        QTest::newRow("-8°") << -8.0;
+        QTest::newRow("+6°") << 6.0;
+        QTest::newRow("-9.5°") << -9.5;
+    }
+    void teethOnTeethAreProbedAtBothEnds()
+    {
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(0, 0, phaseDeg), true);
+        learning::ExperienceBase base; // nothing learned yet: no force says which way
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        checkRecords(rec);
+        int rotations = 0;
+        for (const auto &m : rec.moves)
+            rotations += m.move.isRotation() ? 1 : 0;
+        // Two probes near the ends of ±10° find the phase whichever way it lies.
+        QVERIFY2(rotations >= 1 && rotations <= 2, qPrintable(QString::number(rotations)));
+    }
+
+    void plainShaftIsNotTurned()
+    {
+        // Held up on the face with no side load to speak of: a plain shaft has no phase to find.
+        Rig rig(errors(-1.2, 0, 0), false);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        for (const auto &m : rec.moves)
+            QVERIFY2(!m.move.isRotation(), qPrintable(m.move.name()));
+    }
+
+    void noDownwardCommandAtTheFzThreshold()
+    {
+        // Teeth on teeth, and a strategy that keeps pushing down: once Fz is at the −30 N
+        // threshold (§7.3.1) the PCD may be at the end of its axial float, where one more step
+        // meets the hard stop and dislocates the springs. The controller refuses those commands.
+        Rig rig(errors(0, 0, 8), true);
+        struct Pusher : assembly::AssemblyStrategy
+        {
+            int left = 12;
+            QString name() const override { return QStringLiteral("pusher"); }
+            void beginAssembly(int) override { }
+            void restarted() override { }
+            std::optional<learning::Move> nextMove(const assembly::Observation &, TaskPhase) override
+            {
+                if (left-- <= 0)
+                    return std::nullopt;
+                return learning::Move(left % 2 ? MoveKind::InsertZ : MoveKind::GuardedInsert);
+            }
+            void moveDone(const assembly::Observation &, const learning::Move &,
+                          const assembly::Observation &, MoveOutcome) override
+            { }
+        } pusher;
+        const auto rec = rig.controller->run(pusher, 0);
+        QVERIFY(!rec.success);
+        QCOMPARE(rec.abortReason, assembly::AssemblyController::abortSearchExhausted());
+        QVERIFY(!rig.cell->dislocated());
+        bool atThreshold = false;
+        double depthThere = 0.0;
+        for (const auto &m : rec.moves) {
+            if (m.outcome == MoveOutcome::Retracted)
+                break;
+            if (atThreshold) // refused: not one micrometre deeper
+                QCOMPARE(m.commanded.z, depthThere);
+            if (!atThreshold && m.wrench.fz() <= rig.profile.fz.lower) {
+                atThreshold = true;
+                depthThere = m.commanded.z;
+            }
+        }
+        QVERIFY(atThreshold);
+        QCOMPARE(rec.moves.back().outcome, MoveOutcome::Retracted);
     }
 
     void stopRetractsTheShaft_data()

@@ -26,8 +26,8 @@ private Q_SLOTS:
         QTest::newRow("thesis Mz -0.15 N·m -> 4") << 5 << -0.15 << -4;
         QTest::newRow("zero") << 0 << 0.0 << 0;
         QTest::newRow("negative zero") << 0 << -0.0 << 0;
-        QTest::newRow("Fx below first edge") << 0 << 1.999 << 0;
-        QTest::newRow("Fx on first edge takes upper level") << 0 << 2.0 << 1;
+        QTest::newRow("Fx below first edge") << 0 << 0.999 << 0;
+        QTest::newRow("Fx on first edge takes upper level") << 0 << 1.0 << 1;
         QTest::newRow("Fx -3.9") << 0 << -3.9 << -1;
         QTest::newRow("Fx on the threshold") << 0 << 10.0 << 5;
         QTest::newRow("Fx far beyond the range") << 0 << 1e6 << 5;
@@ -36,6 +36,7 @@ private Q_SLOTS:
         QTest::newRow("Fz -30 threshold") << 2 << -30.0 << -5;
         QTest::newRow("Fz +10 threshold") << 2 << 10.0 << 1;
         QTest::newRow("Mx 0.25") << 3 << 0.25 << 2;
+        QTest::newRow("My 0.06: a face contact at 10 N shows") << 4 << 0.06 << 1;
         QTest::newRow("My -0.5") << 4 << -0.5 << -5;
         QTest::newRow("Mz 0.07") << 5 << 0.07 << 2;
         QTest::newRow("NaN reads as the worst level") << 0 << std::numeric_limits<double>::quiet_NaN() << 5;
@@ -54,7 +55,7 @@ private Q_SLOTS:
     {
         const Discretiser d {TuningProfile {}};
         Wrench w;
-        w.v = {3.0, -9.0, -16.0, 0.05, -0.31, 0.2};
+        w.v = {3.0, -9.0, -16.0, 0.04, -0.31, 0.2};
         const State s = d.discretise(w, TaskPhase::Insertion);
         QCOMPARE(s.phase, TaskPhase::Insertion);
         const std::array<std::int8_t, kAxes> expected {1, -4, -3, 0, -3, 5};

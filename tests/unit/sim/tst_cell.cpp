@@ -171,6 +171,45 @@ private Q_SLOTS:
         QCOMPARE(c->holeActual().x, cfg.robot.holeX + g->errorsFor(5).dx);
     }
 
+    void verticalDescentsDoNotDislocateThePcd()
+    {
+        // Guarded descents onto the chamfers and teeth, stopped at the −30 N Fz threshold
+        // (§7.3.1): far below every Table IV capacity, so the springs must never leave their
+        // seats. (The solver once took an iteration that had not converged — a chamfer contact
+        // switching to the face — for an over-capacity load, 5 of these 252 descents.)
+        const SimulatedCellConfig config;
+        auto sim = cell(config);
+        int descents = 0;
+        for (double r = 0.7; r <= 0.91; r += 0.1) {
+            for (int k = 0; k < 12; ++k) {
+                for (double ph = -4.5; ph <= 4.51; ph += 1.5) {
+                    PartErrors e;
+                    const double a = k * 3.14159265358979323846 / 6.0;
+                    e.dx = r * 1e-3 * std::cos(a);
+                    e.dy = r * 1e-3 * std::sin(a);
+                    e.phase = ph * 3.14159265358979323846 / 180.0;
+                    sim->setPartErrors(e);
+                    sim->resetPcd();
+                    const double hx = config.robot.holeX, hy = config.robot.holeY;
+                    QVERIFY(sim->moveTo({hx, hy, 5e-3, 0.0}));
+                    ++descents;
+                    for (double z = 5e-3; z > -3e-3; z -= 0.2e-3) {
+                        QVERIFY(sim->moveTo({hx, hy, z, 0.0}));
+                        QVERIFY2(!sim->dislocated(),
+                                 qPrintable(QStringLiteral("r %1 mm, %2°, phase %3°, z %4 mm")
+                                                .arg(r)
+                                                .arg(k * 30)
+                                                .arg(ph)
+                                                .arg(z * 1e3)));
+                        if (sim->solution().wrench.fz() <= -30.0)
+                            break;
+                    }
+                }
+            }
+        }
+        QCOMPARE(descents, 252);
+    }
+
     void refusesBadConfiguration_data()
     {
         QTest::addColumn<int>("fault");
