@@ -49,9 +49,13 @@ void LearnedStrategy::beginAssembly(int)
     m_rotating.reset();
     m_spiral.reset();
     m_probes = 0;
+    m_probeRounds = 0;
     m_probeSign = 0;
     m_probing = false;
     m_spiralling = false;
+    m_spiralPass = 0;
+    m_spiralX = 0;
+    m_spiralY = 0;
     m_fineFailures = 0;
 }
 
@@ -118,11 +122,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             return Move(at > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta,
                         std::min(std::abs(at), Move::kMaxSteps));
         }
-        if (auto m = m_spiral.next()) {
-            m_spiralling = true;
-            return m;
-        }
-        return std::nullopt;
+        return spiralMove(now);
     }
     if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed
         && lateralLevel() < kCorrectFromLevel) {
@@ -158,6 +158,17 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             m_probing = true;
             m_rotating.reset();
             return Move(target > at ? MoveKind::PlusTheta : MoveKind::MinusTheta, steps);
+        }
+    }
+    if (m_probes == 2 && phase == learning::TaskPhase::FineMotion) {
+        // Neither end meshed: the hole was missed sideways as well. Back to the nominal phase,
+        // where a shaft brought over the hole meshes when the phase error is within the capture.
+        m_probes = 3;
+        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        if (at != 0) {
+            m_probing = true;
+            return Move(at > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta,
+                        std::min(std::abs(at), Move::kMaxSteps));
         }
     }
     if (!m_search.active) {
@@ -206,13 +217,45 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         return m;
     }
     // The tree is spent in this state: the spiral search (§5.6).
-    if (phase != learning::TaskPhase::Insertion) {
-        if (auto m = m_spiral.next()) {
-            m_spiralling = true;
-            return m;
-        }
-    }
+    if (phase != learning::TaskPhase::Insertion)
+        return spiralMove(now);
     return std::nullopt;
+}
+
+std::optional<Move> LearnedStrategy::spiralMove(const Observation &now)
+{
+    m_spiralling = true;
+    if (auto m = m_spiral.next()) {
+        const int s = m->steps;
+        m_spiralX += m->kind == MoveKind::PlusX ? s : m->kind == MoveKind::MinusX ? -s : 0;
+        m_spiralY += m->kind == MoveKind::PlusY ? s : m->kind == MoveKind::MinusY ? -s : 0;
+        return m;
+    }
+    if (!now.splined || m_spiralPass >= 2)
+        return std::nullopt;
+    // The spiral passed over the hole without meshing: the phase is off as well. Back to where
+    // the spiral began, and search it again at each end of the rotation range in turn.
+    if (m_spiralX != 0) {
+        const Move back(m_spiralX > 0 ? MoveKind::MinusX : MoveKind::PlusX,
+                        std::min(std::abs(m_spiralX), Move::kMaxSteps));
+        m_spiralX += m_spiralX > 0 ? -back.steps : back.steps;
+        return back;
+    }
+    if (m_spiralY != 0) {
+        const Move back(m_spiralY > 0 ? MoveKind::MinusY : MoveKind::PlusY,
+                        std::min(std::abs(m_spiralY), Move::kMaxSteps));
+        m_spiralY += m_spiralY > 0 ? -back.steps : back.steps;
+        return back;
+    }
+    ++m_spiralPass;
+    m_spiral.reset();
+    const int first = m_profile.rotation.positiveFirst ? 1 : -1;
+    const int target = (m_spiralPass == 1 ? first : -first) * std::max(1, m_limitSteps - 2);
+    const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+    if (target == at)
+        return spiralMove(now);
+    return Move(target > at ? MoveKind::PlusTheta : MoveKind::MinusTheta,
+                std::clamp(std::abs(target - at), 1, Move::kMaxSteps));
 }
 
 void LearnedStrategy::moveDone(const Observation &before, const Move &move, const Observation &after,
@@ -242,6 +285,20 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         m_probing = false; // the next probe, or what the new state says, is decided in nextMove
         if (after.state == before.state)
             return;
+        if (learning::LevelWeights::succeeded(before.e, after.e))
+            m_probes = 3; // this phase eased the load: the teeth are biting; stay and go on from here
+        m_search = {};
+        return;
+    }
+    if (outcome == MoveOutcome::Succeeded && move.isTranslation() && after.splined && after.compressed
+        && after.state.level(5) == 0 && m_probes >= 2 && m_probeRounds < 2
+        && std::max({after.state.magnitude(0), after.state.magnitude(1), after.state.magnitude(3),
+                     after.state.magnitude(4)})
+            < kCorrectFromLevel) {
+        // A lateral correction brought the shaft over the hole, and it is still held up: on the
+        // teeth at the wrong phase. Probe the phase again here (once more at most).
+        m_probes = 0;
+        ++m_probeRounds;
         m_search = {};
         return;
     }

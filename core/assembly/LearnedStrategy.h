@@ -45,6 +45,8 @@ public:
 private:
     bool failedIn(learning::StateKey state, const learning::Move &move) const;
     std::optional<learning::Move> rotationSearch(const Observation &now, const learning::Move &move);
+    /// The next move of the spiral search; for a spline, passes again at both ends of the rotation range.
+    std::optional<learning::Move> spiralMove(const Observation &now);
 
     learning::TuningProfile m_profile;
     const learning::ExperienceBase &m_experience;
@@ -57,8 +59,12 @@ private:
     std::optional<learning::Move> m_rotating; ///< the rotation search in progress
     int m_probes = 0; ///< rotation probes made on teeth-on-teeth this assembly (at most 2)
     int m_probeSign = 0; ///< the way of the last probe
+    int m_probeRounds = 0; ///< probe pairs started again after a lateral correction
     bool m_probing = false; ///< the move in progress is a probe
     bool m_spiralling = false; ///< the spiral search is under way
+    int m_spiralPass = 0; ///< 0 at the nominal phase, then 1 and 2 at the ends of the rotation range
+    int m_spiralX = 0; ///< where the spiral has taken the shaft from its start, X/Y increments
+    int m_spiralY = 0;
     int m_fineFailures = 0; ///< failed corrective moves in fine motion this assembly
 
     struct Search

@@ -187,6 +187,21 @@ inline void addContact(Eval &ev, const Contact &c, V2 centre, const Plane &pl, d
     }
 }
 
+/// sin and cos of the shaft's tilt: within the PCD's 2° cocking range the Taylor series to a⁸
+/// is exact to double precision (the next term is below 1e-17) and far cheaper than libm, which
+/// the solver's evaluations spent a fifth of a campaign's time in.
+inline void sinCos(double a, double &s, double &c)
+{
+    if (std::abs(a) < 0.05) {
+        const double a2 = a * a;
+        s = a * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0)));
+        c = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0)));
+        return;
+    }
+    s = std::sin(a);
+    c = std::cos(a);
+}
+
 void evaluate(const Geometry &g, const Plane &pl, const double q[3], Eval &ev)
 {
     ev.n = 0;
@@ -202,8 +217,8 @@ void evaluate(const Geometry &g, const Plane &pl, const double q[3], Eval &ev)
 
     const V2 centre {pl.cu0 + q[0], pl.cz0 + q[1]};
     const double alpha = pl.alpha0 + q[2];
-    const double sa = std::sin(alpha);
-    const double ca = std::cos(alpha);
+    double sa = 0.0, ca = 1.0;
+    sinCos(alpha, sa, ca);
     const V2 down {sa, -ca}; // along the axis, compliance centre → tip
     const V2 side {ca, sa}; // across the shaft, +û when upright
     const V2 up {-sa, ca};

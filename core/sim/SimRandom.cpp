@@ -66,6 +66,24 @@ double SimRandom::uniform01()
     return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
 }
 
+double SimRandom::polarGaussian()
+{
+    if (m_hasSpare) {
+        m_hasSpare = false;
+        return m_spare;
+    }
+    double u = 0.0, v = 0.0, s = 0.0;
+    do {
+        u = 2.0 * uniform01() - 1.0;
+        v = 2.0 * uniform01() - 1.0;
+        s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    m_spare = v * f;
+    m_hasSpare = true;
+    return u * f;
+}
+
 double SimRandom::gaussian()
 {
     if (m_hasSpare) {

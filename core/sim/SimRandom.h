@@ -31,6 +31,9 @@ public:
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
     /// @brief Standard normal (Box–Muller, both values used).
     double gaussian();
+    /// @brief Standard normal by Marsaglia's polar method: no trigonometry, for the sensor noise
+    /// drawn at every reading (a separate stream from gaussian(), which the part errors use).
+    double polarGaussian();
 
 private:
     std::uint64_t m_s[4] {};

@@ -228,7 +228,7 @@ cell::RawSample SimulatedCell::sample()
     calibration::SensorChain::ElementValues noise {};
     if (m_config.sensorNoise && m_config.elementNoiseN > 0.0)
         for (double &n : noise)
-            n = m_config.elementNoiseN * m_noiseRng.gaussian();
+            n = m_config.elementNoiseN * m_noiseRng.polarGaussian();
     cell::RawSample s;
     s.counts = m_chain.countsFromWrench(trueWrench(), &noise);
     s.sequence = m_sequence++;

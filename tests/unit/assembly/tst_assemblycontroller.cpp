@@ -178,6 +178,32 @@ private Q_SLOTS:
         QVERIFY2(rotations >= 1 && rotations <= 2, qPrintable(QString::number(rotations)));
     }
 
+    void missedHoleAtTheWrongPhaseIsFound_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("dyMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Beyond the chamfers (1.025 mm capture) and beyond the tooth-chamfer capture (4.6°) at once.
+        QTest::newRow("+X, +8°") << 1.3 << 0.0 << 8.0;
+        QTest::newRow("-Y, -8°") << 0.0 << -1.3 << -8.0;
+        QTest::newRow("diagonal, +7°") << -0.95 << 0.95 << 7.0;
+    }
+    void missedHoleAtTheWrongPhaseIsFound()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, dyMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        checkRecords(rec);
+        for (const auto &m : rec.moves)
+            QVERIFY(std::abs(m.commanded.theta)
+                    <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9);
+    }
+
     void plainShaftIsNotTurned()
     {
         // Held up on the face with no side load to speak of: a plain shaft has no phase to find.
