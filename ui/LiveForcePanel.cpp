@@ -1,16 +1,20 @@
 #include "ui/LiveForcePanel.h"
 
 #include "calibration/SensorChain.h"
+#include "calibration/Units.h"
+#include "core/access/AccountStore.h"
 #include "core/live/SimulatedApproachFeed.h"
 #include "core/live/TareStore.h"
 #include "core/session/CellSession.h"
 #include "core/storage/Database.h"
+#include "ui/LockedReasonLabel.h"
 #include "ui/plots/PlotWidget.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -104,6 +108,13 @@ LiveForcePanel::LiveForcePanel(const AppContext &context, QWidget *parent)
         connectCell();
     }
     refreshTare();
+    refreshPayload();
+    // Until the main window gives a session, lock as the database implies (no accounts: access
+    // control is off; accounts: nobody is logged in, an operator).
+    if (m_context.database) {
+        auto startup = core::access::AccountStore(*m_context.database).startupSession();
+        m_payloadLock->setSession(startup ? startup.value() : core::access::Session::anonymousOperator());
+    }
     refreshAvailability();
     m_timer = new QTimer(this);
     m_timer->setObjectName(QStringLiteral("displayTimer"));
@@ -250,13 +261,141 @@ void LiveForcePanel::build()
     layout->addLayout(controls);
     layout->addLayout(status);
     layout->addWidget(m_rawGroup);
+    layout->addWidget(buildPayloadGroup());
     layout->addLayout(grid, 1);
     setThresholds(m_profile);
+}
+
+QGroupBox *LiveForcePanel::buildPayloadGroup()
+{
+    m_payloadGroup = new QGroupBox(tr("Payload (gripper and shaft, taken off every reading)"), this);
+    m_payloadGroup->setObjectName(QStringLiteral("payloadGroup"));
+    auto *row = new QHBoxLayout(m_payloadGroup);
+    auto *form = new QFormLayout;
+    form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
+    m_payloadMass = new QDoubleSpinBox(m_payloadGroup);
+    m_payloadMass->setObjectName(QStringLiteral("payloadMass"));
+    m_payloadMass->setDecimals(3);
+    // The store refuses 20 kg and more: the field cannot even hold it.
+    m_payloadMass->setRange(0.0, core::live::PayloadCompensation::kMaxMassKg - 0.001);
+    m_payloadMass->setSingleStep(0.05);
+    m_payloadMass->setSuffix(tr(" kg"));
+    form->addRow(tr("Mass:"), m_payloadMass);
+    auto *com = new QHBoxLayout;
+    const double maxMm = calibration::units::toMm(core::live::PayloadCompensation::kMaxComDistanceM);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const QString axis = QString(QLatin1Char("XYZ"[i]));
+        auto *box = new QDoubleSpinBox(m_payloadGroup);
+        box->setObjectName(QStringLiteral("payloadCom") + axis);
+        box->setDecimals(1);
+        box->setRange(-maxMm, maxMm);
+        box->setPrefix(axis.toLower() + QStringLiteral(" "));
+        box->setSuffix(tr(" mm"));
+        box->setToolTip(tr("Centre of mass in the sensor frame; z negative: below the sensor"));
+        m_payloadCom[i] = box;
+        com->addWidget(box);
+    }
+    form->addRow(tr("Centre of mass:"), com);
+    row->addLayout(form);
+    auto *side = new QVBoxLayout;
+    m_payloadSave = new QPushButton(tr("Save payload"), m_payloadGroup);
+    m_payloadSave->setObjectName(QStringLiteral("payloadSave"));
+    connect(m_payloadSave, &QPushButton::clicked, this, &LiveForcePanel::savePayload);
+    side->addWidget(m_payloadSave);
+    m_payloadLabel = new QLabel(m_payloadGroup);
+    m_payloadLabel->setObjectName(QStringLiteral("payloadLabel"));
+    m_payloadLabel->setWordWrap(true);
+    side->addWidget(m_payloadLabel);
+    m_payloadLock = new LockedReasonLabel(core::access::Permission::EditPayload, m_payloadGroup);
+    m_payloadLock->setObjectName(QStringLiteral("payloadLockedReason"));
+    m_payloadLock->addControl(m_payloadMass);
+    for (auto *box : m_payloadCom)
+        m_payloadLock->addControl(box);
+    m_payloadLock->addControl(m_payloadSave);
+    side->addWidget(m_payloadLock);
+    row->addLayout(side, 1);
+    return m_payloadGroup;
+}
+
+void LiveForcePanel::setSession(const core::access::Session &session)
+{
+    m_session = session;
+    m_payloadLock->setSession(session);
+    updatePayloadButton();
+}
+
+void LiveForcePanel::updatePayloadButton()
+{
+    // The lock enables the controls for the level; a cell must also be there to take the payload.
+    const bool canSave = m_payloadLock->allowed() && m_context.cell != nullptr;
+    m_payloadSave->setEnabled(canSave);
+    if (!m_payloadLock->allowed())
+        m_payloadSave->setToolTip(m_payloadLock->text());
+    else if (!m_context.cell)
+        m_payloadSave->setToolTip(tr("Saving the payload needs a cell"));
+    else
+        m_payloadSave->setToolTip(tr("Store the payload (audited) and take its weight off every reading; "
+                                     "tare again afterwards"));
+}
+
+void LiveForcePanel::savePayload()
+{
+    if (!m_context.cell)
+        return;
+    core::live::Payload p;
+    p.massKg = m_payloadMass->value();
+    p.comX = calibration::units::mm(m_payloadCom[0]->value());
+    p.comY = calibration::units::mm(m_payloadCom[1]->value());
+    p.comZ = calibration::units::mm(m_payloadCom[2]->value());
+    core::access::Session by = core::access::Session::anonymousOperator();
+    if (m_session) {
+        by = *m_session;
+    } else if (m_context.database) {
+        if (auto startup = core::access::AccountStore(*m_context.database).startupSession())
+            by = *startup;
+    }
+    // The worker checks the level again, stores and answers with payloadChanged or an error.
+    m_context.cell->setPayload(p, by);
+    m_payloadLabel->setText(tr("saving…"));
+}
+
+void LiveForcePanel::showPayload(const core::live::PayloadRecord &record)
+{
+    const core::live::Payload &p = record.payload;
+    m_payloadMass->setValue(p.massKg);
+    m_payloadCom[0]->setValue(calibration::units::toMm(p.comX));
+    m_payloadCom[1]->setValue(calibration::units::toMm(p.comY));
+    m_payloadCom[2]->setValue(calibration::units::toMm(p.comZ));
+    QString text = tr("saved %1").arg(QLocale().toString(record.savedAt.toLocalTime(), QLocale::ShortFormat));
+    if (!record.savedBy.isEmpty())
+        text += tr(" by %1").arg(record.savedBy);
+    m_payloadLabel->setText(text);
+    m_payloadLabel->setToolTip(core::live::TareStore::describePayload(p));
+}
+
+void LiveForcePanel::refreshPayload()
+{
+    m_payloadLabel->setText(tr("no payload saved: readings include the tool's weight"));
+    if (!m_context.database)
+        return;
+    auto latest = core::live::TareStore(*m_context.database).latestPayload();
+    if (!latest) {
+        m_payloadLabel->setText(tr("payload unknown: %1").arg(latest.error().toString()));
+        return;
+    }
+    if (latest->has_value())
+        showPayload(**latest);
 }
 
 void LiveForcePanel::connectCell()
 {
     auto *cell = m_context.cell;
+    connect(cell, &core::session::CellSession::payloadChanged, this,
+            [this](const core::live::PayloadRecord &record) { showPayload(record); });
+    connect(cell, &core::session::CellSession::errorOccurred, this, [this](const QString &message) {
+        if (message.startsWith(QStringLiteral("payload refused")))
+            m_payloadLabel->setText(message);
+    });
     connect(cell, &core::session::CellSession::tareChanged, this,
             [this](const Wrench &bias, const QDateTime &when) {
                 showTare(bias, when, {});
@@ -711,6 +850,7 @@ void LiveForcePanel::refreshAvailability()
                 : (m_context.cell ? tr("Tare needs a connected cell") : tr("Tare needs a cell")));
     m_record->setEnabled(m_buffer != nullptr);
     m_record->setToolTip(m_buffer ? tr("Record the stream to a CSV file") : tr("Nothing to record: no cell"));
+    updatePayloadButton();
 }
 
 void LiveForcePanel::prepareScreenshot()

@@ -6,6 +6,7 @@
 #include "core/live/CsvRecorder.h"
 #include "core/live/GaugeHealth.h"
 #include "core/live/LowPassFilter.h"
+#include "core/live/TareStore.h"
 #include "core/live/WrenchBuffer.h"
 #include "ui/AppContext.h"
 #include "ui/Panel.h"
@@ -28,13 +29,15 @@ class QTimer;
 
 namespace sc::ui {
 
+class LockedReasonLabel;
 namespace plots {
 class PlotWidget;
 }
 
 /**
  * @brief The six axes live (issue 6): Fx, Fy, Fz, Mx, My, Mz over a rolling window of 1–60 s,
- * the profile's force thresholds, pause, tare (with its date, kept across restarts), a low-pass
+ * the profile's force thresholds, pause, tare (with its date, kept across restarts), the payload
+ * taken off the readings (gripper and shaft mass and centre of mass; engineer level), a low-pass
  * filter, per-gauge health with the raw element voltages on demand, the sample rate and the
  * lost-sample counters, and recording to CSV.
  *
@@ -60,6 +63,11 @@ public:
     /// @brief Reads @p buffer instead of the cell's (tests, benchmarks); null: none.
     void setBuffer(std::shared_ptr<core::live::WrenchBuffer> buffer);
     std::shared_ptr<core::live::WrenchBuffer> buffer() const { return m_buffer; }
+    /// @brief Locks the payload group unless @p session may change the payload.
+    void setSession(const core::access::Session &session) override;
+    /// @brief Sends the payload in the group's fields (kg, mm) to the cell as the session's.
+    void savePayload();
+
     /// @brief Threshold lines from the profile (Fx, Fy, Fz; moments have none).
     void setThresholds(const core::learning::TuningProfile &profile);
 
@@ -113,6 +121,10 @@ private:
     void applyFilterControls();
     void ensureFilterRate();
     void showTare(const calibration::Wrench &bias, const QDateTime &when, const QString &by);
+    QGroupBox *buildPayloadGroup();
+    void refreshPayload();
+    void showPayload(const core::live::PayloadRecord &record);
+    void updatePayloadButton();
     void toggleRecording();
 
     AppContext m_context;
@@ -175,6 +187,13 @@ private:
     QComboBox *m_filterKindBox = nullptr;
     QDoubleSpinBox *m_cutoff = nullptr;
     QGroupBox *m_rawGroup = nullptr;
+    QGroupBox *m_payloadGroup = nullptr;
+    QDoubleSpinBox *m_payloadMass = nullptr;
+    std::array<QDoubleSpinBox *, 3> m_payloadCom {};
+    QPushButton *m_payloadSave = nullptr;
+    QLabel *m_payloadLabel = nullptr;
+    LockedReasonLabel *m_payloadLock = nullptr;
+    std::optional<core::access::Session> m_session; ///< the main window's; none: the database's startup
     QTimer *m_timer = nullptr;
 };
 

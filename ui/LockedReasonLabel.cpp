@@ -23,6 +23,8 @@ QString gerund(Permission permission)
         return LockedReasonLabel::tr("Activating a tuning profile");
     case Permission::ManageExperience:
         return LockedReasonLabel::tr("Changing the experience database");
+    case Permission::EditPayload:
+        return LockedReasonLabel::tr("Changing the payload");
     case Permission::ManageAccounts:
         return LockedReasonLabel::tr("Managing accounts");
     }

@@ -12,6 +12,7 @@ AccessLevel requiredLevel(Permission permission)
     case Permission::EditProfile:
     case Permission::ActivateProfile:
     case Permission::ManageExperience:
+    case Permission::EditPayload:
         return AccessLevel::Engineer;
     case Permission::ManageAccounts:
         return AccessLevel::Admin;
@@ -32,6 +33,8 @@ QString describe(Permission permission)
         return QStringLiteral("activate a tuning profile");
     case Permission::ManageExperience:
         return QStringLiteral("change the experience database");
+    case Permission::EditPayload:
+        return QStringLiteral("change the payload");
     case Permission::ManageAccounts:
         return QStringLiteral("manage accounts");
     }

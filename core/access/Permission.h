@@ -16,6 +16,7 @@ enum class Permission {
     EditProfile, ///< save a tuning profile version: engineer
     ActivateProfile, ///< make a profile the active one: engineer
     ManageExperience, ///< import, export, reset the experience database: engineer
+    EditPayload, ///< change the modelled payload (gripper, shaft mass and centre of mass): engineer
     ManageAccounts, ///< add, remove, change accounts: admin
 };
 

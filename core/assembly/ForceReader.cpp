@@ -15,7 +15,7 @@ ForceReader::ForceReader(cell::SensorLink &link, calibration::SensorChain chain,
     , m_sampleClockS(sampleClockS)
 { }
 
-calibration::Expected<calibration::Wrench> ForceReader::tare(int samples)
+calibration::Expected<calibration::Wrench> ForceReader::tare(int samples, double thetaRad)
 {
     const int n = std::max(1, samples);
     calibration::Wrench sum;
@@ -24,9 +24,10 @@ calibration::Expected<calibration::Wrench> ForceReader::tare(int samples)
         if (!s)
             return s.error();
         m_last = *s;
-        const calibration::Wrench w = m_chain.wrenchFromCounts(s->counts);
+        // The residual: what is left of the unloaded reading once the payload is modelled.
+        const calibration::Wrench w = m_payload.compensate(m_chain.wrenchFromCounts(s->counts), thetaRad);
         sum = sum + w;
-        publish(*s, w - m_bias);
+        publish(*s, toBase(w - m_bias, thetaRad));
     }
     for (double &v : sum.v)
         v /= n;
@@ -52,7 +53,8 @@ calibration::Expected<calibration::Wrench> ForceReader::read(double thetaRad)
     if (!s)
         return s.error();
     m_last = *s;
-    const calibration::Wrench w = toBase(m_chain.wrenchFromCounts(s->counts) - m_bias, thetaRad);
+    const calibration::Wrench w
+        = toBase(m_payload.compensate(m_chain.wrenchFromCounts(s->counts), thetaRad) - m_bias, thetaRad);
     publish(*s, w);
     return w;
 }

@@ -14,6 +14,8 @@
 #include "core/cli/EmulateCommand.h"
 #include "core/cli/LearnCommand.h"
 #include "core/cli/MeshSimCommand.h"
+#include "core/cli/PayloadSetCommand.h"
+#include "core/cli/PayloadShowCommand.h"
 #include "core/cli/ProfileActivateCommand.h"
 #include "core/cli/ProfileDiffCommand.h"
 #include "core/cli/ProfileListCommand.h"
@@ -66,6 +68,8 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<ProfileSaveCommand>());
     c.push_back(std::make_unique<ReplayCommand>());
     c.push_back(std::make_unique<ProfileWhatifCommand>());
+    c.push_back(std::make_unique<PayloadShowCommand>());
+    c.push_back(std::make_unique<PayloadSetCommand>());
     return c;
 }
 

@@ -1,5 +1,7 @@
 #include "core/live/TareStore.h"
 
+#include "calibration/Units.h"
+#include "core/access/AuditLog.h"
 #include "core/storage/Database.h"
 
 #include <QSqlError>
@@ -80,30 +82,46 @@ Expected<std::optional<TareRecord>> TareStore::latest() const
     return std::optional<TareRecord> {r};
 }
 
-Expected<PayloadRecord> TareStore::savePayload(const Payload &payload, const QDateTime &when,
-                                               const QString &actor)
+Expected<PayloadRecord> TareStore::savePayload(const Payload &payload, const access::Session &by,
+                                               const QDateTime &when)
 {
+    if (auto ok = by.require(access::Permission::EditPayload); !ok)
+        return ok.error();
     if (auto valid = PayloadCompensation::create(payload); !valid)
         return valid.error();
-    if (auto ok = checkWhenAndActor(when, actor); !ok)
+    if (auto ok = checkWhenAndActor(when, by.actor()); !ok)
         return ok.error();
-    QSqlQuery q(m_db.connection());
-    q.prepare(QStringLiteral("INSERT INTO sensor_payloads (saved_at, saved_by, mass_kg, com_x, com_y, com_z) "
-                             "VALUES (?, ?, ?, ?, ?, ?)"));
-    q.addBindValue(stamp(when));
-    q.addBindValue(actor);
-    q.addBindValue(payload.massKg);
-    q.addBindValue(payload.comX);
-    q.addBindValue(payload.comY);
-    q.addBindValue(payload.comZ);
-    if (!q.exec())
-        return makeError(QStringLiteral("cannot store the payload: %1").arg(q.lastError().text()),
-                         m_db.path());
+    auto previous = latestPayload();
+    if (!previous)
+        return previous.error();
     PayloadRecord r;
-    r.id = q.lastInsertId().toLongLong();
     r.payload = payload;
     r.savedAt = parseStamp(stamp(when));
-    r.savedBy = actor;
+    r.savedBy = by.actor();
+    auto result = m_db.transaction([&](QSqlDatabase &db) -> Expected<void> {
+        QSqlQuery q(db);
+        q.prepare(
+            QStringLiteral("INSERT INTO sensor_payloads (saved_at, saved_by, mass_kg, com_x, com_y, com_z) "
+                           "VALUES (?, ?, ?, ?, ?, ?)"));
+        q.addBindValue(stamp(when));
+        q.addBindValue(r.savedBy);
+        q.addBindValue(payload.massKg);
+        q.addBindValue(payload.comX);
+        q.addBindValue(payload.comY);
+        q.addBindValue(payload.comZ);
+        if (!q.exec())
+            return makeError(QStringLiteral("cannot store the payload: %1").arg(q.lastError().text()));
+        r.id = q.lastInsertId().toLongLong();
+        auto audit = access::AuditLog::append(
+            db, by, QStringLiteral("payload.save"), QStringLiteral("sensor payload"),
+            *previous ? describePayload((*previous)->payload) : QStringLiteral("none"),
+            describePayload(payload));
+        if (!audit)
+            return audit.error();
+        return {};
+    });
+    if (!result)
+        return makeError(result.error().message, m_db.path(), 0, result.error().field);
     return r;
 }
 
@@ -145,6 +163,16 @@ storage::Migration TareStore::migration()
                     "com_x DOUBLE PRECISION NOT NULL, com_y DOUBLE PRECISION NOT NULL, "
                     "com_z DOUBLE PRECISION NOT NULL)"),
             }};
+}
+
+QString TareStore::describePayload(const Payload &payload)
+{
+    // Millimetres and three decimals of a kilogram: what an engineer reads off a drawing.
+    return QStringLiteral("%1 kg at (%2, %3, %4) mm")
+        .arg(payload.massKg, 0, 'f', 3)
+        .arg(calibration::units::toMm(payload.comX), 0, 'f', 1)
+        .arg(calibration::units::toMm(payload.comY), 0, 'f', 1)
+        .arg(calibration::units::toMm(payload.comZ), 0, 'f', 1);
 }
 
 } // namespace sc::core::live

@@ -2,10 +2,12 @@
 
 #include "calibration/Expected.h"
 #include "calibration/Wrench.h"
+#include "core/access/Session.h"
 #include "core/live/PayloadCompensation.h"
 #include "core/storage/Migration.h"
 
 #include <QDateTime>
+#include <QMetaType>
 #include <QString>
 
 #include <optional>
@@ -56,11 +58,16 @@ public:
     /// @brief The tare saved last, or nullopt when none was ever taken.
     calibration::Expected<std::optional<TareRecord>> latest() const;
 
-    /// @brief Stores @p payload (validated as PayloadCompensation::create does).
-    calibration::Expected<PayloadRecord> savePayload(const Payload &payload, const QDateTime &when,
-                                                     const QString &actor);
+    /// @brief Stores @p payload (validated as PayloadCompensation::create does) saved at
+    /// @p when by @p by: needs the engineer level (Permission::EditPayload), and is written to
+    /// the audit log in the same transaction.
+    calibration::Expected<PayloadRecord> savePayload(const Payload &payload, const access::Session &by,
+                                                     const QDateTime &when = QDateTime::currentDateTimeUtc());
     /// @brief The payload saved last, or nullopt.
     calibration::Expected<std::optional<PayloadRecord>> latestPayload() const;
+
+    /// @brief A one-line human summary of @p payload for the UI, the CLI and the audit log (kg, mm).
+    static QString describePayload(const Payload &payload);
 
     /// @brief Schema migration 6, "live" (registered in Schema.cpp).
     static storage::Migration migration();
@@ -70,3 +77,5 @@ private:
 };
 
 } // namespace sc::core::live
+
+Q_DECLARE_METATYPE(sc::core::live::PayloadRecord)

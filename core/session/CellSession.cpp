@@ -24,6 +24,7 @@ void registerTypes()
     qRegisterMetaType<cell::Pose>();
     qRegisterMetaType<calibration::Wrench>();
     qRegisterMetaType<access::Session>();
+    qRegisterMetaType<live::PayloadRecord>();
 }
 
 } // namespace
@@ -50,6 +51,7 @@ CellSession::CellSession(Options options, QObject *parent)
     connect(m_worker, &CellWorker::batchFinished, this, &CellSession::batchFinished);
     connect(m_worker, &CellWorker::poseChanged, this, &CellSession::poseChanged);
     connect(m_worker, &CellWorker::tareChanged, this, &CellSession::tareChanged);
+    connect(m_worker, &CellWorker::payloadChanged, this, &CellSession::payloadChanged);
     connect(m_worker, &CellWorker::linkChanged, this, &CellSession::linkChanged);
     connect(m_worker, &CellWorker::errorOccurred, this, &CellSession::errorOccurred);
     m_thread->start();
@@ -144,6 +146,12 @@ void CellSession::tare()
 {
     QMetaObject::invokeMethod(
         m_worker, [w = m_worker] { w->tare(); }, Qt::QueuedConnection);
+}
+
+void CellSession::setPayload(const live::Payload &payload, const access::Session &by)
+{
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker, payload, by] { w->setPayload(payload, by); }, Qt::QueuedConnection);
 }
 
 void CellSession::setProfile(const learning::TuningProfile &profile)

@@ -8,6 +8,7 @@
 #include "core/learning/MoveRecord.h"
 #include "core/learning/TaskPhase.h"
 #include "core/learning/TuningProfile.h"
+#include "core/live/TareStore.h"
 #include "core/live/WrenchBuffer.h"
 #include "core/session/BatchRequest.h"
 #include "core/session/CellSettings.h"
@@ -77,6 +78,9 @@ public:
     void home();
     /// @brief Takes the current reading as the sensor's bias (averaged), stored with its date.
     void tare();
+    /// @brief Stores and applies the payload (engineer level, audited); the answer is
+    /// payloadChanged() or errorOccurred().
+    void setPayload(const live::Payload &payload, const access::Session &by);
     /// @brief Replaces the active profile (refused while a batch runs: issue 7).
     void setProfile(const learning::TuningProfile &profile);
 
@@ -92,6 +96,7 @@ Q_SIGNALS:
     void batchFinished(int assemblies, int successes, const QString &reason);
     void poseChanged(const sc::core::cell::Pose &pose);
     void tareChanged(const sc::calibration::Wrench &bias, const QDateTime &when);
+    void payloadChanged(const sc::core::live::PayloadRecord &record);
     void linkChanged(bool connected, const QString &description);
     void errorOccurred(const QString &message);
 

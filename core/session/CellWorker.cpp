@@ -148,6 +148,20 @@ void CellWorker::connectCell(const CellSettings &settings)
     }
     m_forces = std::make_unique<assembly::ForceReader>(*m_sensor, activeChain(), m_wrenches.get());
     if (m_db) {
+        // The payload first: the stored tare is the residual left once it is modelled.
+        if (auto payload = live::TareStore(*m_db).latestPayload(); !payload) {
+            Q_EMIT errorOccurred(payload.error().toString());
+        } else if (*payload) {
+            if (auto compensation = live::PayloadCompensation::create((*payload)->payload); compensation) {
+                m_payload = *compensation;
+                Q_EMIT payloadChanged(**payload);
+            } else {
+                Q_EMIT errorOccurred(compensation.error().toString());
+            }
+        }
+    }
+    m_forces->setPayload(m_payload);
+    if (m_db) {
         // The tare survives restarts: the last one taken, with its date.
         if (auto tare = live::TareStore(*m_db).latest(); tare && *tare) {
             m_forces->setBias((*tare)->bias);
@@ -447,7 +461,18 @@ void CellWorker::tare()
         Q_EMIT errorOccurred(QStringLiteral("tare refused: the cell is %1").arg(cellStateName(m_state)));
         return;
     }
-    auto bias = m_forces->tare(64);
+    // The residual bias depends on θ when the payload is modelled (ForceReader::tare()).
+    double theta = 0.0;
+    if (m_payload.payload().massKg > 0.0) {
+        auto where = m_robot->where();
+        if (!where) {
+            Q_EMIT errorOccurred(QStringLiteral("tare refused: the robot's θ is needed with a payload: %1")
+                                     .arg(where.error().toString()));
+            return;
+        }
+        theta = where->theta;
+    }
+    auto bias = m_forces->tare(64, theta);
     if (!bias) {
         Q_EMIT errorOccurred(bias.error().toString());
         return;
@@ -458,6 +483,39 @@ void CellWorker::tare()
             Q_EMIT errorOccurred(saved.error().toString());
     }
     Q_EMIT tareChanged(*bias, when);
+}
+
+void CellWorker::setPayload(const live::Payload &payload, const access::Session &by)
+{
+    if (m_state == CellState::Running || m_state == CellState::Stopping) {
+        Q_EMIT errorOccurred(QStringLiteral("payload refused: a batch is running"));
+        return;
+    }
+    if (auto ok = by.require(access::Permission::EditPayload); !ok) {
+        Q_EMIT errorOccurred(QStringLiteral("payload refused: %1").arg(ok.error().message));
+        return;
+    }
+    auto compensation = live::PayloadCompensation::create(payload);
+    if (!compensation) {
+        Q_EMIT errorOccurred(QStringLiteral("payload refused: %1").arg(compensation.error().toString()));
+        return;
+    }
+    live::PayloadRecord record;
+    record.payload = payload;
+    record.savedAt = QDateTime::currentDateTimeUtc();
+    record.savedBy = by.actor();
+    if (openDatabase() && m_db) {
+        auto saved = live::TareStore(*m_db).savePayload(payload, by, record.savedAt);
+        if (!saved) {
+            Q_EMIT errorOccurred(QStringLiteral("payload refused: %1").arg(saved.error().toString()));
+            return;
+        }
+        record = *saved;
+    }
+    m_payload = *compensation;
+    if (m_forces)
+        m_forces->setPayload(m_payload);
+    Q_EMIT payloadChanged(record);
 }
 
 void CellWorker::setProfile(const learning::TuningProfile &profile)

@@ -10,6 +10,7 @@
 #include "core/learning/MoveRecord.h"
 #include "core/learning/TaskPhase.h"
 #include "core/learning/TuningProfile.h"
+#include "core/live/TareStore.h"
 #include "core/live/WrenchBuffer.h"
 #include "core/session/BatchRequest.h"
 #include "core/session/CellSettings.h"
@@ -68,6 +69,8 @@ public:
     void setGripperClosed(bool closed);
     void home();
     void tare();
+    /// @brief Validates, stores (engineer level, audited) and applies @p payload as @p by.
+    void setPayload(const live::Payload &payload, const access::Session &by);
     void setProfile(const learning::TuningProfile &profile);
     /// @brief Cooperative end before the thread quits: stop, retract, close.
     void shutdown();
@@ -80,6 +83,8 @@ Q_SIGNALS:
     void batchFinished(int assemblies, int successes, const QString &reason);
     void poseChanged(const sc::core::cell::Pose &pose);
     void tareChanged(const sc::calibration::Wrench &bias, const QDateTime &when);
+    /// @brief The payload in use changed: restored at connect or saved by setPayload().
+    void payloadChanged(const sc::core::live::PayloadRecord &record);
     void linkChanged(bool connected, const QString &description);
     void errorOccurred(const QString &message);
 
@@ -109,6 +114,7 @@ private:
     std::unique_ptr<cell::RobotLink> m_robot;
     std::unique_ptr<cell::SensorLink> m_sensor;
     std::unique_ptr<assembly::ForceReader> m_forces;
+    live::PayloadCompensation m_payload; ///< kept across reconnects; given to every new ForceReader
     std::unique_ptr<assembly::AssemblyController> m_controller;
     std::unique_ptr<assembly::AssemblyStrategy> m_strategy;
     std::unique_ptr<profiles::BatchLock> m_lock; ///< held while a batch runs

@@ -1,17 +1,27 @@
 // Tare and payload in a real SQLite file: saved, read back after reopening (survives a
 // restart), the latest one wins, bad input refused naming the field.
+#include "core/access/AuditLog.h"
 #include "core/live/TareStore.h"
 #include "core/storage/Database.h"
 
+#include <QSqlDatabase>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace sc::core;
 using namespace sc::core::live;
 using sc::calibration::Wrench;
+
+namespace {
+access::Session engineer(const QString &name)
+{
+    return access::Session::loggedIn(name, access::AccessLevel::Engineer, QDateTime::currentDateTimeUtc());
+}
+} // namespace
 
 class TstTareStore : public QObject
 {
@@ -41,7 +51,8 @@ private Q_SLOTS:
             auto saved = store.save(b, second.toOffsetFromUtc(3600), QStringLiteral("tom"));
             QVERIFY(saved.hasValue());
             QCOMPARE(saved->takenAt, second);
-            auto payload = store.savePayload({0.8, 0.001, -0.002, -0.07}, second, QStringLiteral("tom"));
+            auto payload
+                = store.savePayload({0.8, 0.001, -0.002, -0.07}, engineer(QStringLiteral("tom")), second);
             QVERIFY2(payload.hasValue(), qPrintable(payload ? QString() : payload.error().toString()));
         }
         auto db = storage::Database::open(path);
@@ -99,11 +110,42 @@ private Q_SLOTS:
         auto db = storage::Database::open(dir.filePath(QStringLiteral("live.db")));
         QVERIFY(db.hasValue());
         TareStore store(**db);
-        auto saved
-            = store.savePayload({-1.0, 0.0, 0.0, 0.0}, QDateTime::currentDateTimeUtc(), QStringLiteral("t"));
+        auto saved = store.savePayload({-1.0, 0.0, 0.0, 0.0}, engineer(QStringLiteral("t")));
         QVERIFY(!saved.hasValue());
         QCOMPARE(saved.error().field, QStringLiteral("mass_kg"));
         QVERIFY(!store.latestPayload()->has_value());
+    }
+
+    void payloadNeedsEngineerAndIsAudited()
+    {
+        QTemporaryDir dir;
+        auto db = storage::Database::open(dir.filePath(QStringLiteral("live.db")));
+        QVERIFY(db.hasValue());
+        TareStore store(**db);
+        const auto op = access::Session::loggedIn(QStringLiteral("olga"), access::AccessLevel::Operator,
+                                                  QDateTime::currentDateTimeUtc());
+        auto refused = store.savePayload({0.5, 0.0, 0.0, -0.05}, op);
+        QVERIFY(!refused.hasValue());
+        QVERIFY2(refused.error().message.contains(QStringLiteral("engineer")),
+                 qPrintable(refused.error().message));
+        QVERIFY(!store.latestPayload()->has_value());
+
+        QVERIFY(store.savePayload({0.5, 0.0, 0.0, -0.05}, engineer(QStringLiteral("eve"))).hasValue());
+        QVERIFY(store.savePayload({0.75, 0.002, 0.0, -0.06}, engineer(QStringLiteral("eve"))).hasValue());
+        QSqlDatabase connection = (*db)->connection();
+        auto log = access::AuditLog::list(connection);
+        QVERIFY(log.hasValue());
+        QCOMPARE(log->size(), 2);
+        // Newest first or oldest first, the second save names the first as its before.
+        const auto second = std::find_if(log->begin(), log->end(), [](const access::AuditRecord &r) {
+            return r.after.startsWith(QStringLiteral("0.750 kg"));
+        });
+        QVERIFY(second != log->end());
+        QCOMPARE(second->action, QStringLiteral("payload.save"));
+        QCOMPARE(second->actor, QStringLiteral("eve"));
+        QCOMPARE(second->before, QStringLiteral("0.500 kg at (0.0, 0.0, -50.0) mm"));
+        QCOMPARE(second->after, QStringLiteral("0.750 kg at (2.0, 0.0, -60.0) mm"));
+        QVERIFY(access::AuditLog::verify(connection)->ok);
     }
 };
 
