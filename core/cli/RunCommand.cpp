@@ -15,6 +15,7 @@
 #include "core/learning/GradingIndices.h"
 #include "core/profiles/BatchLock.h"
 #include "core/profiles/ProfileStore.h"
+#include "core/session/SafeRetract.h"
 #include "core/sim/ThesisSensor.h"
 #include "core/storage/CalibrationStore.h"
 #include "core/storage/ExperienceStore.h"
@@ -162,6 +163,9 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
     int exit = kExitOk;
     for (int i = 0; i < n; ++i) {
         learning::AssemblyRecord rec = controller.run(*strategy, i);
+        // A robot that was silent at the fault may answer again: get the shaft out then.
+        (void)session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
+                                                     assembly::AssemblyGeometry {});
         rec.part = QStringLiteral("spline");
         const learning::AssemblyTally tally = learning::GradingIndices::tally(i, rec.moves, visited);
         rec.visitedStates = tally.visitedStates;

@@ -13,6 +13,7 @@
 #include "core/live/TareStore.h"
 #include "core/profiles/BatchLock.h"
 #include "core/profiles/ProfileStore.h"
+#include "core/session/SafeRetract.h"
 #include "core/sim/SimulatedRobotLink.h"
 #include "core/sim/SimulatedSensorLink.h"
 #include "core/sim/ThesisSensor.h"
@@ -294,6 +295,11 @@ assembly::AssemblyResult CellWorker::runOne(int index)
             m_simCell->resetPcd();
     }
     learning::AssemblyRecord rec = m_controller->run(*m_strategy, index);
+    // A robot that was silent at the fault may answer again: get the shaft out then (bounded;
+    // an e-stop ends the wait).
+    (void)SafeRetract::afterLinkFailure(rec, *m_robot, *m_forces, m_profile,
+                                        assembly::AssemblyGeometry::of(m_simulation), SafeRetract::kWaitMs,
+                                        m_eStop.get());
     rec.part = m_batch.part;
     rec.seed = m_batch.seed;
     const learning::AssemblyTally tally = learning::GradingIndices::tally(index, rec.moves, m_visited);

@@ -137,6 +137,13 @@ private Q_SLOTS:
         QTest::newRow("sensor stalls") << "stall:sensor:at=15,ms=1500" << true;
         QTest::newRow("sensor garbage") << "garbage:sensor:at=15,count=40" << true;
         QTest::newRow("robot unplugged") << "disconnect:robot:at=80" << false;
+        QTest::newRow("robot garbage") << "garbage:robot:at=80" << true;
+        // The answer timeout is 1 s: 2.5 s of silence is a dead controller, which then comes back.
+        QTest::newRow("robot stalls past the timeout") << "stall:robot:at=80,ms=2500" << true;
+        QTest::newRow("robot drops an answer") << "drop:robot:at=80" << true;
+        QTest::newRow("robot drops bytes") << "drop:robot:at=80,bytes=5" << true;
+        QTest::newRow("sensor drops a frame") << "drop:sensor:at=15" << true;
+        QTest::newRow("sensor drops bytes") << "drop:sensor:at=15,bytes=4" << true;
     }
     void faultMidAssembly()
     {

@@ -1,0 +1,65 @@
+#include "core/session/SafeRetract.h"
+
+#include "core/assembly/AssemblyController.h"
+#include "core/assembly/ForceReader.h"
+#include "core/cell/RobotLink.h"
+#include "core/device/CancelToken.h"
+#include "core/learning/Discretiser.h"
+#include "core/learning/LevelWeights.h"
+
+#include <QElapsedTimer>
+
+#include <algorithm>
+#include <optional>
+
+namespace sc::core::session {
+
+bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::RobotLink &robot,
+                                   assembly::ForceReader &forces, const learning::TuningProfile &profile,
+                                   const assembly::AssemblyGeometry &geometry, int waitMs,
+                                   const device::CancelToken *cancel)
+{
+    if (!record.abortReason.startsWith(assembly::AssemblyController::abortLink()))
+        return true; // not a link failure: the controller's own abort handled it
+    if (!record.moves.empty() && record.moves.back().outcome == learning::MoveOutcome::Retracted)
+        return true;
+    // Each try blocks for at most the link's answer timeout, so the wait stays bounded.
+    QElapsedTimer clock;
+    clock.start();
+    std::optional<cell::Pose> where;
+    while (!where && clock.elapsed() < waitMs) {
+        if (cancel && cancel->isCancelled())
+            return false;
+        if (auto w = robot.where(); w)
+            where = *w;
+    }
+    if (!where)
+        return false;
+    cell::Pose up = *where;
+    up.z = std::max(up.z, geometry.hole.z + geometry.approachHeightM);
+    auto moved = robot.moveTo(up);
+    if (!moved)
+        return false;
+    learning::MoveRecord r;
+    r.index = static_cast<int>(record.moves.size());
+    r.move = learning::Move(learning::MoveKind::RetractZ);
+    r.commanded = up;
+    r.outcome = learning::MoveOutcome::Retracted;
+    if (!record.moves.empty()) {
+        const learning::MoveRecord &last = record.moves.back();
+        r.phase = last.phase;
+        r.stateBefore = last.state;
+        r.eBefore = last.e;
+    }
+    // The sensor may be what failed: a retract without a reading is still a retract.
+    if (auto w = forces.read(up.theta)) {
+        r.wrench = *w;
+        r.state = learning::Discretiser(profile).discretise(*w, r.phase);
+        r.e = learning::LevelWeights(profile).evaluate(r.state);
+    }
+    record.moves.push_back(r);
+    record.abortReason += QStringLiteral(" (retracted once the robot answered again)");
+    return true;
+}
+
+} // namespace sc::core::session
