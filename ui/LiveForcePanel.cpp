@@ -230,7 +230,11 @@ void LiveForcePanel::build()
         rawLayout->addWidget(l);
     }
     m_rawGroup->setVisible(false);
-    connect(m_rawToggle, &QPushButton::toggled, m_rawGroup, &QWidget::setVisible);
+    connect(m_rawToggle, &QPushButton::toggled, this, [this](bool on) {
+        m_rawGroup->setVisible(on);
+        if (on && m_latestRaw) // not kept up to date while hidden
+            refreshRaw(*m_latestRaw);
+    });
 
     auto *grid = new QGridLayout;
     for (int a = 0; a < 6; ++a) {
@@ -242,6 +246,10 @@ void LiveForcePanel::build()
                             plots::PlotWidget::axisTitle(axis, QString::fromUtf8(kUnits[i])));
         plot->addSeries(QStringLiteral("value"), plots::SeriesStyle::Line);
         plot->setLegendVisible(false);
+        // Aliased lines: a min/max envelope redrawn 30 times a second gains nothing from
+        // antialiasing, which was most of the GUI thread's time (tests/bench/ui).
+        plot->setAntialiased(false);
+        plot->setLineWidth(1.0);
         plot->setXRange(-m_windowS, 0.0);
         plot->setYRange(-kMinSpan[i], kMinSpan[i]);
         plot->setMinimumSize(200, 140);
@@ -626,8 +634,22 @@ void LiveForcePanel::trim()
         m_buckets.pop_front();
 }
 
+void LiveForcePanel::showEvent(QShowEvent *event)
+{
+    Panel::showEvent(event);
+    if (m_plotsStale)
+        refreshPlots();
+}
+
 void LiveForcePanel::refreshPlots()
 {
+    // Another panel is in front of this one in a shown window: keep folding the samples, draw
+    // when shown again. A panel on its own (tests, screenshots) always draws.
+    if (!isVisible() && window() != this && window()->isVisible()) {
+        m_plotsStale = true;
+        return;
+    }
+    m_plotsStale = false;
     for (std::size_t a = 0; a < 6; ++a) {
         QList<QPointF> points;
         points.reserve(static_cast<qsizetype>(m_buckets.size() * 2));
@@ -681,6 +703,13 @@ void LiveForcePanel::refreshValues(const WrenchSample &raw)
                                       locale.toString(m_latest.v[a], 'f', a < 3 ? 2 : 4),
                                       QString::fromUtf8(kUnits[a])));
     }
+    if (m_rawGroup->isVisible())
+        refreshRaw(raw);
+}
+
+void LiveForcePanel::refreshRaw(const WrenchSample &raw)
+{
+    const QLocale locale;
     const double voltsPerCount = calibration::AdcSpan {}.fullScaleV / 32768.0;
     for (std::size_t e = 0; e < 6; ++e)
         m_rawLabels[e]->setText(QStringLiteral("e%1 %2 V (%3)")
@@ -697,7 +726,12 @@ void LiveForcePanel::refreshCounters()
     m_lost->setText(tr("lost: %1 on the link · %2 not shown (display behind) · %3 received")
                         .arg(locale.toString(qulonglong(m_linkLost)), locale.toString(qulonglong(m_skipped)),
                              locale.toString(qulonglong(m_received))));
-    m_lost->setStyleSheet(m_linkLost > 0 ? QStringLiteral("color:#c01010;font-weight:bold;") : QString());
+    // A style sheet re-polishes the label: set it when the highlight changes, not every tick.
+    if ((m_linkLost > 0) != m_lostHighlighted) {
+        m_lostHighlighted = m_linkLost > 0;
+        m_lost->setStyleSheet(m_lostHighlighted ? QStringLiteral("color:#c01010;font-weight:bold;")
+                                                : QString());
+    }
 }
 
 void LiveForcePanel::refreshHealth()
@@ -710,8 +744,10 @@ void LiveForcePanel::refreshHealth()
             g.message = tr("element %1: the unloaded reading at the last tare was out of range").arg(e + 1);
         }
         auto *label = m_gaugeLabels[e];
-        label->setText(QStringLiteral("e%1").arg(e + 1));
-        label->setStyleSheet(statusStyle(g.status));
+        if (m_gaugeShown[e] != g.status) {
+            m_gaugeShown[e] = g.status;
+            label->setStyleSheet(statusStyle(g.status));
+        }
         label->setToolTip(g.message);
         label->setAccessibleDescription(core::live::GaugeHealth::statusName(g.status));
     }

@@ -98,6 +98,9 @@ public:
     static constexpr int kDisplayHz = 30;
     static constexpr int kBucketsPerWindow = 300;
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     struct Bucket
     {
@@ -113,6 +116,7 @@ private:
     void trim();
     void refreshPlots();
     void refreshValues(const core::live::WrenchSample &raw);
+    void refreshRaw(const core::live::WrenchSample &raw);
     void refreshCounters();
     void refreshHealth();
     void refreshRecording();
@@ -164,6 +168,9 @@ private:
     std::array<core::live::GaugeElementHealth, 6> m_gauges {};
     std::array<bool, 6> m_drift {};
     int m_tickCount = 0;
+    bool m_plotsStale = false; ///< data came in while the panel was hidden: draw at the next show
+    bool m_lostHighlighted = false;
+    std::array<std::optional<core::live::GaugeStatus>, 6> m_gaugeShown {}; ///< style sheets set last
 
     std::unique_ptr<core::live::CsvRecorder> m_recorder;
     QString m_recordError;

@@ -142,6 +142,7 @@ struct PlotWidget::Private
     bool autoRange = false;
     int nextColour = 0;
     int lastColumns = 0;
+    double lineWidth = kLineWidth;
 
     void attach(QAbstractSeries *s)
     {
@@ -368,7 +369,7 @@ bool PlotWidget::addSeries(const QString &name, SeriesStyle style, const QColor 
     switch (style) {
     case SeriesStyle::Line: {
         auto *line = new QLineSeries;
-        QPen pen(c, kLineWidth);
+        QPen pen(c, d->lineWidth);
         pen.setCosmetic(true);
         line->setPen(pen);
         entry.xy = line;
@@ -621,6 +622,35 @@ void PlotWidget::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
     // plotAreaChanged re-decimates once the chart has laid itself out for the new size.
+}
+
+void PlotWidget::setAntialiased(bool on)
+{
+    d->view->setRenderHint(QPainter::Antialiasing, on);
+}
+
+bool PlotWidget::antialiased() const
+{
+    return d->view->renderHints().testFlag(QPainter::Antialiasing);
+}
+
+double PlotWidget::lineWidth() const
+{
+    return d->lineWidth;
+}
+
+void PlotWidget::setLineWidth(double px)
+{
+    if (!(px > 0.0) || !std::isfinite(px))
+        return;
+    d->lineWidth = px;
+    for (auto &[name, entry] : d->series) {
+        if (entry.style != SeriesStyle::Line || !entry.xy)
+            continue;
+        QPen pen = entry.xy->pen();
+        pen.setWidthF(px);
+        entry.xy->setPen(pen);
+    }
 }
 
 Expected<void> PlotWidget::exportPng(const QString &path)

@@ -58,6 +58,14 @@ public:
     void fitRangesToData(double marginFraction = 0.05, bool niceNumbers = true);
 
     void setLegendVisible(bool visible);
+    /// @brief Antialiased painting of lines and markers (on by default: exports and static
+    /// charts). Live plots turn it off: at 30 Hz it is most of the painting's cost.
+    void setAntialiased(bool on);
+    /// @brief Pen width (px) of the line series, those added already and later (default 1.5).
+    /// A 1 px aliased line is drawn without the stroker that wider pens need.
+    void setLineWidth(double px);
+    bool antialiased() const;
+    double lineWidth() const;
 
     /// @brief Adds an empty series; false when @p name exists already. An invalid @p color
     /// picks the next colour of the palette (outliers default to red).

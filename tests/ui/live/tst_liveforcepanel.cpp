@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -243,6 +244,41 @@ private Q_SLOTS:
         QVERIFY2(lowest < -2.0, qPrintable(QString::number(lowest))); // the shaft pressed on the part
         QVERIFY(std::abs(panel.sampleRateHz() - 1000.0) < 5.0);
         QCOMPARE(panel.linkLost(), std::uint64_t(0));
+    }
+
+    void livePlotsAreAliasedThinLines()
+    {
+        LiveForcePanel panel(ui::AppContext {});
+        for (const char *name : {"plotFx", "plotFy", "plotFz", "plotMx", "plotMy", "plotMz"}) {
+            auto *plot = child<ui::plots::PlotWidget>(panel, name);
+            QVERIFY(plot);
+            QVERIFY(!plot->antialiased());
+            QCOMPARE(plot->lineWidth(), 1.0);
+        }
+    }
+
+    void hiddenBehindAnotherPanelDrawsWhenShown()
+    {
+        auto buffer = std::make_shared<WrenchBuffer>(100000);
+        QStackedWidget window;
+        auto *other = new QWidget(&window);
+        auto *panel = new LiveForcePanel(ui::AppContext {}, &window);
+        window.addWidget(other);
+        window.addWidget(panel);
+        window.setCurrentWidget(other);
+        window.show();
+        panel->setBuffer(buffer);
+        buffer->push(stream(0, 500, -4.0));
+        panel->tick();
+        // Counted and folded, but not drawn while another page is in front.
+        QCOMPARE(panel->samplesReceived(), std::uint64_t(500));
+        QCOMPARE(panel->latestWrench().fz(), -4.0);
+        auto *fz = child<ui::plots::PlotWidget>(*panel, "plotFz");
+        QVERIFY(fz->seriesData(QStringLiteral("value")).isEmpty());
+        window.setCurrentWidget(panel);
+        const auto points = fz->seriesData(QStringLiteral("value"));
+        QVERIFY(!points.isEmpty());
+        QCOMPARE(points.last().y(), -4.0);
     }
 };
 

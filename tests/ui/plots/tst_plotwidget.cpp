@@ -29,6 +29,7 @@ private Q_SLOTS:
     void histogram();
     void exportsPngAndSvg();
     void exportToMissingFolderFails();
+    void antialiasingAndLineWidth();
 
 private:
     static QList<QPointF> noisyRamp(int count);
@@ -262,6 +263,24 @@ void TestPlotWidget::exportToMissingFolderFails()
     QVERIFY(!svgResult.hasValue());
     QCOMPARE(svgResult.error().file, svg);
     QVERIFY(svgResult.error().message.contains(QStringLiteral("SVG")));
+}
+
+void TestPlotWidget::antialiasingAndLineWidth()
+{
+    PlotWidget plot(QStringLiteral("livePlot"));
+    QVERIFY(plot.antialiased()); // exports and static charts
+    QCOMPARE(plot.lineWidth(), 1.5);
+    QVERIFY(plot.addSeries(QStringLiteral("before"), SeriesStyle::Line));
+    plot.setAntialiased(false);
+    plot.setLineWidth(1.0);
+    QVERIFY(!plot.antialiased());
+    QCOMPARE(plot.lineWidth(), 1.0);
+    plot.setLineWidth(0.0); // refused: keeps the width
+    plot.setLineWidth(std::nan(""));
+    QCOMPARE(plot.lineWidth(), 1.0);
+    QVERIFY(plot.addSeries(QStringLiteral("after"), SeriesStyle::Line));
+    plot.setSeriesData(QStringLiteral("after"), {QPointF(0.0, 0.0), QPointF(1.0, 1.0)});
+    QCOMPARE(plot.seriesData(QStringLiteral("after")).size(), 2);
 }
 
 QTEST_MAIN(TestPlotWidget)
