@@ -309,7 +309,7 @@ QGroupBox *LiveForcePanel::buildPayloadGroup()
     m_payloadSave = new QPushButton(tr("Save payload"), m_payloadGroup);
     m_payloadSave->setObjectName(QStringLiteral("payloadSave"));
     connect(m_payloadSave, &QPushButton::clicked, this, &LiveForcePanel::savePayload);
-    side->addWidget(m_payloadSave);
+    side->addWidget(m_payloadSave, 0, Qt::AlignLeft);
     m_payloadLabel = new QLabel(m_payloadGroup);
     m_payloadLabel->setObjectName(QStringLiteral("payloadLabel"));
     m_payloadLabel->setWordWrap(true);
