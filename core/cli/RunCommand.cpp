@@ -164,8 +164,14 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
     for (int i = 0; i < n; ++i) {
         learning::AssemblyRecord rec = controller.run(*strategy, i);
         // A robot that was silent at the fault may answer again: get the shaft out then.
-        (void)session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
-                                                     assembly::AssemblyGeometry {});
+        if (session::SafeRetract::needed(rec)) {
+            out.progress(QStringLiteral("run: the shaft may still be in the hole; waiting up to %1 s for the "
+                                        "robot to answer, to retract it\n")
+                             .arg(session::SafeRetract::kWaitMs / 1000));
+            if (!session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
+                                                        assembly::AssemblyGeometry {}))
+                out.progress(QStringLiteral("run: the robot did not answer: make the cell safe by hand\n"));
+        }
         rec.part = QStringLiteral("spline");
         const learning::AssemblyTally tally = learning::GradingIndices::tally(i, rec.moves, visited);
         rec.visitedStates = tally.visitedStates;

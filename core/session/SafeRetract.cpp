@@ -8,20 +8,27 @@
 #include "core/learning/LevelWeights.h"
 
 #include <QElapsedTimer>
+#include <QThread>
 
 #include <algorithm>
 #include <optional>
 
 namespace sc::core::session {
 
+bool SafeRetract::needed(const learning::AssemblyRecord &record)
+{
+    // Any other ending went through the controller's own abort, which reached the robot.
+    if (!record.abortReason.startsWith(assembly::AssemblyController::abortLink()))
+        return false;
+    return record.moves.empty() || record.moves.back().outcome != learning::MoveOutcome::Retracted;
+}
+
 bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::RobotLink &robot,
                                    assembly::ForceReader &forces, const learning::TuningProfile &profile,
                                    const assembly::AssemblyGeometry &geometry, int waitMs,
                                    const device::CancelToken *cancel)
 {
-    if (!record.abortReason.startsWith(assembly::AssemblyController::abortLink()))
-        return true; // not a link failure: the controller's own abort handled it
-    if (!record.moves.empty() && record.moves.back().outcome == learning::MoveOutcome::Retracted)
+    if (!needed(record))
         return true;
     // Each try blocks for at most the link's answer timeout, so the wait stays bounded.
     QElapsedTimer clock;
@@ -30,8 +37,11 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
     while (!where && clock.elapsed() < waitMs) {
         if (cancel && cancel->isCancelled())
             return false;
+        const qint64 tried = clock.elapsed();
         if (auto w = robot.where(); w)
             where = *w;
+        else if (clock.elapsed() - tried < kRetryMs)
+            QThread::msleep(kRetryMs); // an unplugged port fails at once: do not spin on it
     }
     if (!where)
         return false;

@@ -30,7 +30,10 @@ class SafeRetract
 {
 public:
     static constexpr int kWaitMs = 10000; ///< a controller silent for 10 s is dead: leave it to the operator
+    static constexpr int kRetryMs = 100; ///< pause after a try that failed at once (a closed port)
 
+    /// @brief Whether @p record ended on a link failure without its shaft known to be retracted.
+    static bool needed(const learning::AssemblyRecord &record);
     /// @brief When @p record ended on a link failure and its last move is not a retract, waits
     /// up to @p waitMs for the robot to answer, retracts and appends the move to @p record
     /// (with the reading after it, when the sensor answers). Returns whether the shaft is known

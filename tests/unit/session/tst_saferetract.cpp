@@ -1,0 +1,141 @@
+// SafeRetract after a link failure: a robot silent for a few calls and then back gets the shaft
+// retracted to the approach height and the move recorded; a robot that never answers is given
+// up on within the bound; an assembly that ended otherwise, or retracted already, is left alone.
+#include "core/assembly/AssemblyController.h"
+#include "core/assembly/ForceReader.h"
+#include "core/cell/RobotLink.h"
+#include "core/session/SafeRetract.h"
+#include "core/sim/ThesisSensor.h"
+
+#include <QElapsedTimer>
+#include <QTest>
+
+using namespace sc;
+using core::learning::MoveOutcome;
+
+namespace {
+
+/// A controller that fails its first @p silentCalls calls (a stall), then answers.
+class FlakyRobot : public core::cell::RobotLink
+{
+public:
+    explicit FlakyRobot(int silentCalls)
+        : m_silent(silentCalls)
+    { }
+    QString description() const override { return QStringLiteral("flaky"); }
+    calibration::Expected<void> open() override { return {}; }
+    void close() override { }
+    bool isOpen() const override { return true; }
+    calibration::Expected<core::cell::Pose> where() override
+    {
+        if (m_silent < 0 || m_calls++ < m_silent)
+            return calibration::makeError(QStringLiteral("no answer to 'where' within 1000 ms"));
+        return m_pose;
+    }
+    calibration::Expected<core::cell::Pose> moveTo(const core::cell::Pose &target) override
+    {
+        ++m_moves;
+        m_pose = target;
+        return m_pose;
+    }
+    calibration::Expected<void> setGripperClosed(bool) override { return {}; }
+    calibration::Expected<core::cell::Pose> home() override { return m_pose; }
+    double elapsedSeconds() const override { return 0.0; }
+
+    core::cell::Pose m_pose {0.4, 0.0, -0.010, 0.0}; ///< 10 mm into the hole
+    int m_moves = 0;
+
+private:
+    int m_silent; ///< < 0: never answers
+    int m_calls = 0;
+};
+
+class QuietSensor : public core::cell::SensorLink
+{
+public:
+    QString description() const override { return QStringLiteral("quiet"); }
+    calibration::Expected<void> open() override { return {}; }
+    void close() override { }
+    bool isOpen() const override { return true; }
+    calibration::Expected<core::cell::RawSample> read() override { return core::cell::RawSample {}; }
+    core::cell::SensorLinkStats stats() const override { return {}; }
+};
+
+core::learning::AssemblyRecord failedOnTheLink()
+{
+    core::learning::AssemblyRecord rec;
+    rec.abortReason = core::assembly::AssemblyController::abortLink() + QStringLiteral(": no answer");
+    core::learning::MoveRecord m;
+    m.move = core::learning::Move(core::learning::MoveKind::InsertZ);
+    m.outcome = MoveOutcome::Succeeded;
+    rec.moves.push_back(m);
+    return rec;
+}
+
+} // namespace
+
+class TstSafeRetract : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void retractsOnceTheRobotAnswers()
+    {
+        FlakyRobot robot(3);
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        const core::assembly::AssemblyGeometry geometry;
+        QVERIFY(core::session::SafeRetract::needed(rec));
+        QVERIFY(core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, geometry));
+        QVERIFY(!core::session::SafeRetract::needed(rec));
+        QCOMPARE(rec.moves.size(), std::size_t(2));
+        QCOMPARE(rec.moves.back().outcome, MoveOutcome::Retracted);
+        QCOMPARE(rec.moves.back().index, 1);
+        QCOMPARE(rec.moves.back().commanded.z, geometry.hole.z + geometry.approachHeightM);
+        QCOMPARE(robot.m_pose.z, geometry.hole.z + geometry.approachHeightM);
+        QVERIFY(rec.abortReason.startsWith(core::assembly::AssemblyController::abortLink()));
+    }
+
+    void givesUpOnADeadRobotWithinTheBound()
+    {
+        FlakyRobot robot(-1);
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(!core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}, 200));
+        QVERIFY(clock.elapsed() < 10000); // bounded (the fake fails at once; a real link waits 1 s a try)
+        QCOMPARE(rec.moves.size(), std::size_t(1));
+        QCOMPARE(robot.m_moves, 0);
+    }
+
+    void leavesOtherEndingsAlone_data()
+    {
+        QTest::addColumn<QString>("reason");
+        QTest::addColumn<bool>("retracted");
+        QTest::newRow("force limit") << QStringLiteral("force limit") << false;
+        QTest::newRow("link failure, retracted already")
+            << core::assembly::AssemblyController::abortLink() << true;
+    }
+
+    void leavesOtherEndingsAlone()
+    {
+        QFETCH(QString, reason);
+        QFETCH(bool, retracted);
+        FlakyRobot robot(0);
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        rec.abortReason = reason;
+        if (retracted)
+            rec.moves.back().outcome = MoveOutcome::Retracted;
+        QVERIFY(core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}));
+        QCOMPARE(rec.moves.size(), std::size_t(1));
+        QCOMPARE(robot.m_moves, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstSafeRetract)
+#include "tst_saferetract.moc"
