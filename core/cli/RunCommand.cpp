@@ -15,6 +15,7 @@
 #include "core/learning/GradingIndices.h"
 #include "core/profiles/BatchLock.h"
 #include "core/profiles/ProfileStore.h"
+#include "core/session/SafeRetract.h"
 #include "core/sim/ThesisSensor.h"
 #include "core/storage/CalibrationStore.h"
 #include "core/storage/ExperienceStore.h"
@@ -162,6 +163,15 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
     int exit = kExitOk;
     for (int i = 0; i < n; ++i) {
         learning::AssemblyRecord rec = controller.run(*strategy, i);
+        // A robot that was silent at the fault may answer again: get the shaft out then.
+        if (session::SafeRetract::needed(rec)) {
+            out.progress(QStringLiteral("run: the shaft may still be in the hole; waiting up to %1 s for the "
+                                        "robot to answer, to retract it\n")
+                             .arg(session::SafeRetract::kWaitMs / 1000));
+            if (!session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
+                                                        assembly::AssemblyGeometry {}))
+                out.progress(QStringLiteral("run: the robot did not answer: make the cell safe by hand\n"));
+        }
         rec.part = QStringLiteral("spline");
         const learning::AssemblyTally tally = learning::GradingIndices::tally(i, rec.moves, visited);
         rec.visitedStates = tally.visitedStates;
