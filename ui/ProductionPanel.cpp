@@ -97,6 +97,7 @@ void ProductionPanel::buildUi()
     m_stateLabel = figure(QStringLiteral("productionState"), this);
     m_phaseLabel = figure(QStringLiteral("productionPhase"), this);
     m_batchLabel = figure(QStringLiteral("productionBatch"), this);
+    m_batchLabel->setWordWrap(true); // "ended (completed): 20 assemblies, 20 successful" is long
     auto *statusBox = new QGroupBox(tr("Cell"), this);
     auto *status = new QFormLayout(statusBox);
     status->addRow(tr("State"), m_stateLabel);
