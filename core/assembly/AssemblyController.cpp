@@ -29,6 +29,8 @@ constexpr double kTorsionRangeNm
     = 0.9 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
 constexpr double kTorsionLimitNm
     = 0.6 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
+// A shaft whose tip is less than this past the approach's end depth has not entered the hole.
+constexpr double kEntryMarginM = 0.5e-3;
 // A rise of a tenth of the range during one guarded insertion is the teeth winding the spring.
 constexpr double kTorsionRiseNm
     = 0.1 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
@@ -385,6 +387,15 @@ learning::AssemblyRecord AssemblyController::runPhases(AssemblyStrategy &strateg
             if (m_phase == TaskPhase::FineMotion && !now.compressed && !thresholdCrossed(now.wrench)) {
                 setPhase(TaskPhase::Insertion);
                 now = observationOf(now.wrench, now.commanded);
+            }
+            if (m_phase == TaskPhase::Insertion && thresholdCrossed(now.wrench) && now.compressed
+                && now.depthM - std::max(0.0, -now.wrench.fz()) / m_geometry.pcdAxialStiffness
+                    < m_geometry.approachDepthM + kEntryMarginM) {
+                // Held up where the approach ends: the shaft slid off a chamfer but never entered
+                // (the depth is the PCD's compression), so this is the entry, not a jam (§5.6).
+                setPhase(TaskPhase::FineMotion);
+                now = observationOf(now.wrench, now.commanded);
+                jamPending = false;
             }
             if (m_phase == TaskPhase::Insertion && thresholdCrossed(now.wrench)) {
                 // A threshold crossed short of the bottom: one corrective move may clear it; if

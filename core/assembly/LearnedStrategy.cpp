@@ -225,6 +225,12 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
 std::optional<Move> LearnedStrategy::spiralMove(const Observation &now)
 {
     m_spiralling = true;
+    if (const int fz = now.state.level(2); fz <= -3) {
+        // Pressed hard (15 N or more): ease off first, keeping the contact, so that the lateral
+        // probe does not drag the shaft across a chamfer into the PCD's lateral capacity. Each Z
+        // increment takes about one Fz region off (0.4 mm at 14.7 N/mm, 5 N regions).
+        return Move(MoveKind::RetractZ, -fz - 2);
+    }
     if (auto m = m_spiral.next()) {
         const int s = m->steps;
         m_spiralX += m->kind == MoveKind::PlusX ? s : m->kind == MoveKind::MinusX ? -s : 0;

@@ -204,6 +204,48 @@ private Q_SLOTS:
                     <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9);
     }
 
+    void heldUpAtTheEntryIsNotAJam()
+    {
+        // Teeth on teeth: lifted off the contact the controller takes the shaft for entered
+        // (insertion); pushed down it meets the teeth again at the Fz threshold with no depth
+        // gained beyond the PCD's compression. That is the entry, not a jam (§5.6): back to fine
+        // motion, no retract and restart.
+        Rig rig(errors(0, 0, 8), true);
+        struct LiftAndPush : assembly::AssemblyStrategy
+        {
+            int step = 0;
+            QVector<TaskPhase> phases;
+            QString name() const override { return QStringLiteral("lift-and-push"); }
+            void beginAssembly(int) override { }
+            std::optional<learning::Move> nextMove(const assembly::Observation &, TaskPhase phase) override
+            {
+                phases.push_back(phase);
+                switch (step++) {
+                case 0:
+                    return learning::Move(MoveKind::RetractZ, 3);
+                case 1:
+                    return learning::Move(MoveKind::GuardedInsert);
+                default:
+                    return std::nullopt;
+                }
+            }
+            void moveDone(const assembly::Observation &, const learning::Move &,
+                          const assembly::Observation &, MoveOutcome) override
+            { }
+        } strategy;
+        const auto rec = rig.controller->run(strategy, 0);
+        QCOMPARE(rec.abortReason, assembly::AssemblyController::abortSearchExhausted());
+        QCOMPARE(strategy.phases.size(), 3);
+        QCOMPARE(strategy.phases[0], TaskPhase::FineMotion);
+        QCOMPARE(strategy.phases[1], TaskPhase::Insertion); // lifted off: no longer held up
+        QCOMPARE(strategy.phases[2], TaskPhase::FineMotion); // held up again at the entry
+        int retracts = 0;
+        for (const auto &m : rec.moves)
+            retracts += m.outcome == MoveOutcome::Retracted ? 1 : 0;
+        QCOMPARE(retracts, 1); // only the abort's
+        QCOMPARE(int(rec.moves.size()), 4); // approach, lift, push, the abort's retract
+    }
+
     void plainShaftIsNotTurned()
     {
         // Held up on the face with no side load to speak of: a plain shaft has no phase to find.
