@@ -14,6 +14,16 @@ namespace sc::core::assembly {
 /**
  * @brief The learning strategy (§6.4–6.7; DESIGN.md "the reading we build").
  *
+ * Before the state-by-state learning, three rules of the cell's physics (each tested in
+ * tst_assemblycontroller):
+ * - insertion below every threshold with little side load is one free insertion (§5.7);
+ * - a spline's teeth resting on teeth (no Mz, little side load) are probed at both ends of the
+ *   rotation range, then back at the nominal phase; the probes run again once a lateral
+ *   correction brings the shaft over the hole;
+ * - after six failed corrective moves in fine motion the spiral search takes over (Fig. 5.9),
+ *   easing off to about 10 N before each probe; for a spline a fruitless spiral is searched
+ *   again at each end of the rotation range.
+ *
  * In each state:
  * 1. learning by examples — when the experience base holds the state, the next move of the
  *    stored sequence with the lowest remaining total E (§6.7.1), unless that move already
