@@ -113,6 +113,8 @@ Expected<void> SerialRobotLink::send(const QByteArray &bytes, const QString &wha
 
 Expected<cell::Pose> SerialRobotLink::query(const QString &what)
 {
+    // The previous `where` failed: its answer, and those of polls before it, may still be queued.
+    const bool recovering = m_resync;
     if (auto sent = send(AdeptProtocol::encodeCommand(AdeptCommand::Where), what); !sent)
         return sent.error();
     ++m_polls;
@@ -146,9 +148,16 @@ Expected<cell::Pose> SerialRobotLink::query(const QString &what)
                                  .arg(m_parser.error().field, m_parser.error().message));
         }
         if (status == AdeptResponseParser::Status::Complete) {
+            const cell::Pose pose = AdeptProtocol::fromController(m_parser.fields());
             m_resync = false;
+            // A controller that comes back after a stall answers every poll it was sent, so this
+            // may be an owed answer with more behind it: let the line go quiet now, or the next
+            // command would read the rest as its answer (or as garbage, cut by the discard).
+            if (recovering)
+                if (auto drained = drainLateAnswers(what); !drained)
+                    return drained.error();
             m_io.clearFailure();
-            return AdeptProtocol::fromController(m_parser.fields());
+            return pose;
         }
     }
 }

@@ -30,30 +30,37 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
 {
     if (!needed(record))
         return true;
-    // Each try blocks for at most the link's answer timeout, so the wait stays bounded.
+    // Each try blocks for at most the link's answer timeout, so the wait stays bounded. A robot
+    // that comes back may first answer polls it owes, and a move can fail on the rest of that
+    // burst: every step is tried again until the wait is over (moves are absolute, so repeating
+    // one is harmless).
     QElapsedTimer clock;
     clock.start();
-    std::optional<cell::Pose> where;
-    while (!where && clock.elapsed() < waitMs) {
+    std::optional<cell::Pose> up;
+    while (!up && clock.elapsed() < waitMs) {
         if (cancel && cancel->isCancelled())
             return false;
         const qint64 tried = clock.elapsed();
-        if (auto w = robot.where(); w)
-            where = *w;
-        else if (clock.elapsed() - tried < kRetryMs)
+        // The first answer after a silence may be owed to an earlier poll: the second is current.
+        auto alive = robot.where();
+        auto where = alive ? robot.where() : alive;
+        if (where) {
+            cell::Pose target = *where;
+            target.z = std::max(target.z, geometry.hole.z + geometry.approachHeightM);
+            if (robot.moveTo(target)) {
+                up = target;
+                break;
+            }
+        }
+        if (clock.elapsed() - tried < kRetryMs)
             QThread::msleep(kRetryMs); // an unplugged port fails at once: do not spin on it
     }
-    if (!where)
-        return false;
-    cell::Pose up = *where;
-    up.z = std::max(up.z, geometry.hole.z + geometry.approachHeightM);
-    auto moved = robot.moveTo(up);
-    if (!moved)
+    if (!up)
         return false;
     learning::MoveRecord r;
     r.index = static_cast<int>(record.moves.size());
     r.move = learning::Move(learning::MoveKind::RetractZ);
-    r.commanded = up;
+    r.commanded = *up;
     r.outcome = learning::MoveOutcome::Retracted;
     if (!record.moves.empty()) {
         const learning::MoveRecord &last = record.moves.back();
@@ -62,7 +69,7 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
         r.eBefore = last.e;
     }
     // The sensor may be what failed: a retract without a reading is still a retract.
-    if (auto w = forces.read(up.theta)) {
+    if (auto w = forces.read(up->theta)) {
         r.wrench = *w;
         r.state = learning::Discretiser(profile).discretise(*w, r.phase);
         r.e = learning::LevelWeights(profile).evaluate(r.state);

@@ -162,6 +162,27 @@ private Q_SLOTS:
         QCOMPARE(bench.emulator->stats().faultsFired, 1u);
     }
 
+    void robotBackFromAStallLeavesNoOwedAnswers()
+    {
+        // Silent for 1.8 s against a 0.5 s timeout: about four polls go unanswered, and the
+        // controller answers them all at once when it comes back.
+        Bench bench(QStringLiteral("stall:robot:at=1,ms=1800"));
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        auto pose = link.where();
+        QVERIFY(!pose);
+        for (int i = 0; i < 20 && !pose; ++i)
+            pose = link.where(); // each try waits out the answer timeout
+        QVERIFY2(pose, pose ? "" : qPrintable(pose.error().toString()));
+        // The owed answers were read off the line by the call that recovered (or failed it as
+        // garbage, and the next try drained them), not left for the next command to cut in half.
+        const quint64 drained = link.staleBytes();
+        auto moved = link.moveTo({0.4, 0.19, 0.09, 0.0});
+        QVERIFY2(moved, moved ? "" : qPrintable(moved.error().toString()));
+        QCOMPARE(link.staleBytes(), drained);
+        QCOMPARE(link.lastFailure(), LinkFailure::None);
+    }
+
     void robotDroppedMoveIsNotReached()
     {
         Bench bench(QStringLiteral("drop:robot:at=1"));

@@ -174,8 +174,8 @@ private Q_SLOTS:
         QVERIFY(!moves.isEmpty());
         for (int i = 0; i < moves.size(); ++i)
             QCOMPARE(moves[i][0].toInt(), i);
-        if (robotAnswers)
-            QCOMPARE(moves.last()[1].toInt(), 4); // MoveOutcome::Retracted: the shaft is out
+        if (robotAnswers) // MoveOutcome::Retracted (4): the shaft is out
+            QVERIFY2(moves.last()[1].toInt() == 4, r.err.constData());
     }
 };
 

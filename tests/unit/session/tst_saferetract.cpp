@@ -1,5 +1,6 @@
 // SafeRetract after a link failure: a robot silent for a few calls and then back gets the shaft
-// retracted to the approach height and the move recorded; a robot that never answers is given
+// retracted to the approach height and the move recorded, a move that fails as it comes back
+// is tried again; a robot that never answers is given
 // up on within the bound; an assembly that ended otherwise, or retracted already, is left alone.
 #include "core/assembly/AssemblyController.h"
 #include "core/assembly/ForceReader.h"
@@ -35,6 +36,8 @@ public:
     calibration::Expected<core::cell::Pose> moveTo(const core::cell::Pose &target) override
     {
         ++m_moves;
+        if (m_failMoves-- > 0) // the rest of a burst of owed answers read as the move's answer
+            return calibration::makeError(QStringLiteral("garbage in the answer to 'where'"));
         m_pose = target;
         return m_pose;
     }
@@ -44,6 +47,7 @@ public:
 
     core::cell::Pose m_pose {0.4, 0.0, -0.010, 0.0}; ///< 10 mm into the hole
     int m_moves = 0;
+    int m_failMoves = 0; ///< moves that fail before one goes through
 
 private:
     int m_silent; ///< < 0: never answers
@@ -95,6 +99,21 @@ private Q_SLOTS:
         QCOMPARE(rec.moves.back().commanded.z, geometry.hole.z + geometry.approachHeightM);
         QCOMPARE(robot.m_pose.z, geometry.hole.z + geometry.approachHeightM);
         QVERIFY(rec.abortReason.startsWith(core::assembly::AssemblyController::abortLink()));
+    }
+
+    void retriesAMoveThatFailsAsTheRobotComesBack()
+    {
+        FlakyRobot robot(2);
+        robot.m_failMoves = 2;
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        const core::assembly::AssemblyGeometry geometry;
+        QVERIFY(core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, geometry));
+        QCOMPARE(robot.m_moves, 3);
+        QCOMPARE(rec.moves.size(), std::size_t(2)); // one retract recorded, not one per try
+        QCOMPARE(rec.moves.back().outcome, MoveOutcome::Retracted);
+        QCOMPARE(robot.m_pose.z, geometry.hole.z + geometry.approachHeightM);
     }
 
     void givesUpOnADeadRobotWithinTheBound()
