@@ -6,6 +6,11 @@
 #include <cstdint>
 #include <optional>
 
+namespace sc::core::learning {
+struct AssemblyRecord;
+struct AssemblyTally;
+} // namespace sc::core::learning
+
 namespace sc::core::assembly {
 
 /**
@@ -29,6 +34,13 @@ struct AssemblyResult
     std::optional<double> giL;
     std::int64_t experienceStates = 0; ///< states in the experience base after this assembly
     std::int64_t assemblyId = 0; ///< row in the database, 0 when not persisted
+
+    /// @brief The result of @p record, the @p index-th assembly of its batch, counted by
+    /// @p tally; the grading indices leave out the first @p gradingExcludeFirst (§7.3.2).
+    /// oracleMoves stays 0: only the simulated cell knows the part's errors.
+    static AssemblyResult of(int index, const learning::AssemblyRecord &record,
+                             const learning::AssemblyTally &tally, int gradingExcludeFirst,
+                             std::int64_t experienceStates);
 };
 
 } // namespace sc::core::assembly

@@ -101,22 +101,9 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
         }
         strategy->endAssembly(rec);
 
-        AssemblyResult r;
-        r.index = i;
-        r.strategy = rec.strategy;
-        r.part = rec.part;
-        r.success = rec.success;
-        r.abortReason = rec.abortReason;
-        r.moves = tally.moves;
-        r.taskMoves = tally.taskMoves;
-        r.visitedStates = tally.visitedStates;
-        r.newStates = tally.newStates;
-        r.cycleTimeS = rec.cycleTimeS;
+        AssemblyResult r = AssemblyResult::of(i, rec, tally, options.profile.gradingExcludeFirst,
+                                              static_cast<std::int64_t>(base.stateCount()));
         r.oracleMoves = OracleMoves::count(cell->partErrors(), config.part, options.profile).total();
-        r.giS = learning::GradingIndices::giS(tally, options.profile.gradingExcludeFirst);
-        r.giL = learning::GradingIndices::giL(tally);
-        r.experienceStates = static_cast<std::int64_t>(base.stateCount());
-        r.assemblyId = rec.id;
         if (progress)
             progress(r);
         report.assemblies.push_back(std::move(r));

@@ -71,11 +71,22 @@ bool LearnedStrategy::failedIn(learning::StateKey state, const Move &move) const
     return it != m_failed.end() && it->second.contains(move.code());
 }
 
+int LearnedStrategy::stepsFromNominal(const Observation &now) const
+{
+    return static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+}
+
+Move LearnedStrategy::turn(int from, int to)
+{
+    return Move(to > from ? MoveKind::PlusTheta : MoveKind::MinusTheta,
+                std::clamp(std::abs(to - from), 1, Move::kMaxSteps));
+}
+
 std::optional<Move> LearnedStrategy::rotationSearch(const Observation &now, const Move &move)
 {
     // Keep within ±limit of the nominal phase (§6.6: "allowed to rotate 10 degrees in clockwise
     // direction and then in counter clockwise direction"); at the limit, jump to the other side.
-    const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+    const int at = stepsFromNominal(now);
     const int sign = move.kind == MoveKind::PlusTheta ? 1 : -1;
     if (std::abs(at + sign * move.steps) <= m_limitSteps)
         return move;
@@ -116,11 +127,10 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         // The corrective moves keep failing (or the spiral has begun): the hole was missed, and a
         // systematic search finds it where state-by-state corrections wander (§5.6, Fig. 5.9).
         // It searches at the nominal phase: the probes turned away from it.
-        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        const int at = stepsFromNominal(now);
         if (!m_spiralling && at != 0) {
             m_spiralling = true;
-            return Move(at > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta,
-                        std::min(std::abs(at), Move::kMaxSteps));
+            return turn(at, 0);
         }
         return spiralMove(now);
     }
@@ -148,27 +158,25 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
         if (m_probes == 1)
             sign = -m_probeSign;
-        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        const int at = stepsFromNominal(now);
         const int target = sign * std::max(1, m_limitSteps - 2);
-        const int steps = std::clamp(std::abs(target - at), 1, Move::kMaxSteps);
         m_probeSign = sign;
         if (++m_probes == 2)
             m_exhaustedSigns = 3; // both ends probed: the finer search would turn over the same range
         if (target != at) {
             m_probing = true;
             m_rotating.reset();
-            return Move(target > at ? MoveKind::PlusTheta : MoveKind::MinusTheta, steps);
+            return turn(at, target);
         }
     }
     if (m_probes == 2 && phase == learning::TaskPhase::FineMotion) {
         // Neither end meshed: the hole was missed sideways as well. Back to the nominal phase,
         // where a shaft brought over the hole meshes when the phase error is within the capture.
         m_probes = 3;
-        const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+        const int at = stepsFromNominal(now);
         if (at != 0) {
             m_probing = true;
-            return Move(at > 0 ? MoveKind::MinusTheta : MoveKind::PlusTheta,
-                        std::min(std::abs(at), Move::kMaxSteps));
+            return turn(at, 0);
         }
     }
     if (!m_search.active) {
@@ -257,11 +265,10 @@ std::optional<Move> LearnedStrategy::spiralMove(const Observation &now)
     m_spiral.reset();
     const int first = m_profile.rotation.positiveFirst ? 1 : -1;
     const int target = (m_spiralPass == 1 ? first : -first) * std::max(1, m_limitSteps - 2);
-    const int at = static_cast<int>(std::lround(now.rotationRad / m_profile.increments.theta));
+    const int at = stepsFromNominal(now);
     if (target == at)
         return spiralMove(now);
-    return Move(target > at ? MoveKind::PlusTheta : MoveKind::MinusTheta,
-                std::clamp(std::abs(target - at), 1, Move::kMaxSteps));
+    return turn(at, target);
 }
 
 void LearnedStrategy::moveDone(const Observation &before, const Move &move, const Observation &after,

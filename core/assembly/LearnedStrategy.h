@@ -54,6 +54,10 @@ public:
 
 private:
     bool failedIn(learning::StateKey state, const learning::Move &move) const;
+    /// The shaft's rotation from the nominal phase, in rotation increments.
+    int stepsFromNominal(const Observation &now) const;
+    /// The rotation from @p from to @p to increments (to != from), capped at Move::kMaxSteps.
+    static learning::Move turn(int from, int to);
     std::optional<learning::Move> rotationSearch(const Observation &now, const learning::Move &move);
     /// The next move of the spiral search; for a spline, passes again at both ends of the rotation range.
     std::optional<learning::Move> spiralMove(const Observation &now);

@@ -24,16 +24,11 @@ int AccountCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                                  : arguments().join(QLatin1Char(' '))));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
-    return runWith(accounts, *session, positional, parser, out);
+    access::AccountStore accounts(*signedIn->db);
+    return runWith(accounts, signedIn->session, positional, parser, out);
 }
 
 } // namespace sc::core::cli

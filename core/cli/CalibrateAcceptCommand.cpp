@@ -31,17 +31,13 @@ int CalibrateAcceptCommand::run(const QCommandLineParser &parser, const QStringL
         out.error(doc.error());
         return kExitFailure;
     }
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
+    const std::unique_ptr<storage::Database> &db = signedIn->db;
+    const access::Session &session = signedIn->session;
     storage::CalibrationStore store(*db);
-    auto info = store.accept(*doc, *session, !parser.isSet(QStringLiteral("inactive")));
+    auto info = store.accept(*doc, session, !parser.isSet(QStringLiteral("inactive")));
     if (!info) {
         out.error(info.error());
         return kExitFailure;

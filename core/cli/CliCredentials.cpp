@@ -1,6 +1,7 @@
 #include "core/cli/CliCredentials.h"
 
 #include "core/access/AccountStore.h"
+#include "core/cli/DatabaseOption.h"
 
 #include <QTextStream>
 
@@ -55,6 +56,21 @@ calibration::Expected<access::Session> CliCredentials::session(const QCommandLin
     if (password.isEmpty())
         password = readSecret(QStringLiteral("Password for %1: ").arg(user));
     return accounts.login(user, password);
+}
+
+std::optional<CliCredentials::SignedIn> CliCredentials::openAndSignIn(const QCommandLineParser &parser,
+                                                                      CliOutput &out)
+{
+    auto db = DatabaseOption::open(parser, out);
+    if (!db)
+        return std::nullopt;
+    access::AccountStore accounts(*db);
+    auto signedIn = session(parser, accounts);
+    if (!signedIn) {
+        out.error(signedIn.error());
+        return std::nullopt;
+    }
+    return SignedIn {std::move(db), *signedIn};
 }
 
 } // namespace sc::core::cli

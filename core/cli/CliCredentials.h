@@ -3,8 +3,12 @@
 #include "calibration/Expected.h"
 #include "core/access/Session.h"
 #include "core/cli/CliOutput.h"
+#include "core/storage/Database.h"
 
 #include <QCommandLineParser>
+
+#include <memory>
+#include <optional>
 
 namespace sc::core::access {
 class AccountStore;
@@ -20,9 +24,19 @@ namespace sc::core::cli {
 class CliCredentials
 {
 public:
+    /// The database a changing command works on, and who is signed in to it.
+    struct SignedIn
+    {
+        std::unique_ptr<storage::Database> db;
+        access::Session session;
+    };
+
     static void add(QCommandLineParser &parser);
     static calibration::Expected<access::Session> session(const QCommandLineParser &parser,
                                                           access::AccountStore &accounts);
+    /// @brief Opens the database of --db and signs in to it (--user); prints the error (which
+    /// names the file or the account) and returns nothing when either is refused.
+    static std::optional<SignedIn> openAndSignIn(const QCommandLineParser &parser, CliOutput &out);
     /// A password read from the terminal without echo, or one line of standard input.
     static QString readSecret(const QString &prompt);
 };

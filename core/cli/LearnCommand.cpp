@@ -71,16 +71,12 @@ int LearnCommand::run(const QCommandLineParser &parser, const QStringList &posit
     }
     options.fresh = parser.isSet(QStringLiteral("fresh"));
 
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
-    options.session = *session;
+    const std::unique_ptr<storage::Database> &db = signedIn->db;
+    const access::Session &session = signedIn->session;
+    options.session = session;
 
     // A progress bar on stderr for a person at a terminal; nothing for scripts and logs.
     const bool bar = ::isatty(fileno(stderr)) && options.assemblies >= 20;

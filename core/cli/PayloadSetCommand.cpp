@@ -87,16 +87,12 @@ int PayloadSetCommand::run(const QCommandLineParser &parser, const QStringList &
         out.error(QStringLiteral("payload set: %1").arg(payload.error().toString()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
-    auto saved = live::TareStore(*db).savePayload(*payload, *session);
+    const std::unique_ptr<storage::Database> &db = signedIn->db;
+    const access::Session &session = signedIn->session;
+    auto saved = live::TareStore(*db).savePayload(*payload, session);
     if (!saved) {
         out.error(QStringLiteral("payload set: %1").arg(saved.error().toString()));
         return kExitFailure;

@@ -40,17 +40,13 @@ int ProfileActivateCommand::run(const QCommandLineParser &parser, const QStringL
             return kExitUsage;
         }
     }
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
+    const std::unique_ptr<storage::Database> &db = signedIn->db;
+    const access::Session &session = signedIn->session;
     profiles::ProfileStore store(*db);
-    auto info = store.activate(name->first, version, *session);
+    auto info = store.activate(name->first, version, session);
     if (!info) {
         out.error(info.error());
         return kExitFailure;

@@ -87,16 +87,12 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
         return kExitUsage;
     }
 
-    auto db = DatabaseOption::open(parser, out);
-    if (!db)
+    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    if (!signedIn)
         return kExitFailure;
-    access::AccountStore accounts(*db);
-    auto session = CliCredentials::session(parser, accounts);
-    if (!session) {
-        out.error(session.error());
-        return kExitFailure;
-    }
-    if (auto allowed = session->require(access::Permission::RunProduction); !allowed) {
+    const std::unique_ptr<storage::Database> &db = signedIn->db;
+    const access::Session &session = signedIn->session;
+    if (auto allowed = session.require(access::Permission::RunProduction); !allowed) {
         out.error(allowed.error());
         return kExitFailure;
     }
@@ -108,16 +104,12 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
     const learning::TuningProfile profile = active->profile;
 
     // The active calibration converts the counts (issue 3); the thesis sensor when none is stored.
-    std::optional<calibration::SensorChain> chain;
-    if (auto cal = storage::CalibrationStore(*db).active(); cal && *cal) {
-        const auto &doc = (*cal)->document;
-        if (doc.elements.size() == calibration::SensorChain::kElements && doc.couplingMatrix) {
-            std::array<calibration::ElementFit, calibration::SensorChain::kElements> fits;
-            std::copy(doc.elements.begin(), doc.elements.end(), fits.begin());
-            if (auto c = calibration::SensorChain::create(fits, *doc.couplingMatrix))
-                chain = *c;
-        }
+    auto stored = storage::CalibrationStore(*db).activeChain();
+    if (!stored) {
+        out.error(stored.error());
+        return kExitFailure;
     }
+    std::optional<calibration::SensorChain> chain = *stored;
     if (!chain) {
         auto thesis = sim::ThesisSensor::chain();
         if (!thesis) {
@@ -180,22 +172,9 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             out.error(persisted.error());
             return kExitFailure;
         }
-        assembly::AssemblyResult r;
-        r.index = i;
-        r.strategy = rec.strategy;
-        r.part = rec.part;
-        r.success = rec.success;
-        r.abortReason = rec.abortReason;
-        r.moves = tally.moves;
-        r.taskMoves = tally.taskMoves;
-        r.visitedStates = tally.visitedStates;
-        r.newStates = tally.newStates;
-        r.cycleTimeS = rec.cycleTimeS;
-        r.oracleMoves = 0; // the real parts' errors are not known
-        r.giS = learning::GradingIndices::giS(tally, profile.gradingExcludeFirst);
-        r.giL = learning::GradingIndices::giL(tally);
-        r.experienceStates = static_cast<std::int64_t>(base.stateCount());
-        r.assemblyId = rec.id;
+        // oracle_moves stays 0: the real parts' errors are not known.
+        assembly::AssemblyResult r = assembly::AssemblyResult::of(
+            i, rec, tally, profile.gradingExcludeFirst, static_cast<std::int64_t>(base.stateCount()));
         report.assemblies.push_back(r);
         if (rec.abortReason.startsWith(assembly::AssemblyController::abortLink())) {
             // The cell is made safe as far as the robot answers; no further part is started.

@@ -82,17 +82,11 @@ calibration::SensorChain CellWorker::activeChain()
     // The active calibration is what the cell uses (issue 3); without one that converts element
     // voltages (six fits and M), the sensor's own chain: the simulated cell's thesis sensor.
     if (m_db) {
-        storage::CalibrationStore calibrations(*m_db);
-        if (auto active = calibrations.active(); active && *active) {
-            const auto &doc = (*active)->document;
-            if (doc.elements.size() == calibration::SensorChain::kElements && doc.couplingMatrix) {
-                std::array<calibration::ElementFit, calibration::SensorChain::kElements> fits;
-                std::copy(doc.elements.begin(), doc.elements.end(), fits.begin());
-                if (auto chain
-                    = calibration::SensorChain::create(fits, *doc.couplingMatrix, m_simulation.adc))
-                    return *chain;
-            }
-        }
+        auto active = storage::CalibrationStore(*m_db).activeChain(m_simulation.adc);
+        if (!active)
+            Q_EMIT errorOccurred(active.error().toString());
+        else if (*active)
+            return **active;
     }
     if (m_simCell)
         return m_simCell->chain();
@@ -312,25 +306,13 @@ assembly::AssemblyResult CellWorker::runOne(int index)
     } else if (learned && rec.success) {
         m_experience.addSequence(learning::ExampleSequence::extract(rec.moves));
     }
-    assembly::AssemblyResult r;
-    r.index = index;
-    r.strategy = rec.strategy;
-    r.part = rec.part;
-    r.success = rec.success;
-    r.abortReason = rec.abortReason;
-    r.moves = tally.moves;
-    r.taskMoves = tally.taskMoves;
-    r.visitedStates = tally.visitedStates;
-    r.newStates = tally.newStates;
-    r.cycleTimeS = rec.cycleTimeS;
+    assembly::AssemblyResult r
+        = assembly::AssemblyResult::of(index, rec, tally, m_profile.gradingExcludeFirst,
+                                       static_cast<std::int64_t>(m_experience.stateCount()));
     if (m_simCell)
         r.oracleMoves
             = assembly::OracleMoves::count(m_simCell->partErrors(), m_simCell->config().part, m_profile)
                   .total();
-    r.giS = learning::GradingIndices::giS(tally, m_profile.gradingExcludeFirst);
-    r.giL = learning::GradingIndices::giL(tally);
-    r.experienceStates = static_cast<std::int64_t>(m_experience.stateCount());
-    r.assemblyId = rec.id;
     return r;
 }
 

@@ -247,6 +247,28 @@ Expected<std::optional<StoredCalibration>> CalibrationStore::active() const
     return std::optional<StoredCalibration>(std::move(s).value());
 }
 
+Expected<std::optional<calibration::SensorChain>>
+CalibrationStore::activeChain(calibration::SensorChain::Adc adc) const
+{
+    auto stored = active();
+    if (!stored)
+        return stored.error();
+    if (!*stored)
+        return std::optional<calibration::SensorChain> {};
+    const auto &doc = (*stored)->document;
+    if (doc.elements.size() != calibration::SensorChain::kElements || !doc.couplingMatrix)
+        return std::optional<calibration::SensorChain> {};
+    std::array<calibration::ElementFit, calibration::SensorChain::kElements> fits;
+    std::copy(doc.elements.begin(), doc.elements.end(), fits.begin());
+    auto chain = calibration::SensorChain::create(fits, *doc.couplingMatrix, adc);
+    if (!chain)
+        return makeError(QStringLiteral("the active calibration %1 cannot convert readings: %2")
+                             .arg((*stored)->info.id)
+                             .arg(chain.error().message),
+                         m_db.path());
+    return std::optional<calibration::SensorChain>(std::move(chain).value());
+}
+
 Expected<void> CalibrationStore::activate(qint64 id, const access::Session &by)
 {
     if (auto ok = by.require(access::Permission::AcceptCalibration); !ok)

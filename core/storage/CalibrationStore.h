@@ -2,6 +2,7 @@
 
 #include "calibration/CalibrationDocument.h"
 #include "calibration/Expected.h"
+#include "calibration/SensorChain.h"
 #include "core/access/Session.h"
 #include "core/storage/Database.h"
 #include "core/storage/Migration.h"
@@ -59,6 +60,11 @@ public:
     calibration::Expected<StoredCalibration> loadVersion(const QString &serial, int version) const;
     /// @brief The active calibration, or nullopt when none was accepted yet.
     calibration::Expected<std::optional<StoredCalibration>> active() const;
+    /// @brief The sensor chain of the active calibration (its six element fits and M, read
+    /// through @p adc), or nullopt when none is active or the active one does not convert
+    /// element voltages (a voltage-matrix import).
+    calibration::Expected<std::optional<calibration::SensorChain>>
+    activeChain(calibration::SensorChain::Adc adc = calibration::AdcSpan {}) const;
     /// @brief Makes @p id the active one (the previous active one stops being active).
     calibration::Expected<void> activate(qint64 id, const access::Session &by);
 

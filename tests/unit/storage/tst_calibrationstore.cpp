@@ -115,6 +115,33 @@ private Q_SLOTS:
         QCOMPARE(activations, 1);
     }
 
+    void activeChainUsesTheActiveFits()
+    {
+        QTemporaryDir dir;
+        auto db = Database::open(dir.filePath(QStringLiteral("cal.db")));
+        QVERIFY(db.hasValue());
+        CalibrationStore store(**db);
+        auto none = store.activeChain();
+        QVERIFY2(none.hasValue(), qPrintable(none ? QString() : none.error().toString()));
+        QVERIFY(!none->has_value()); // nothing accepted: the caller falls back to the sensor's own
+
+        CalibrationDocument doc = shipped();
+        doc.elements[2].slopeVPerN *= 1.02;
+        QVERIFY(store.accept(doc, kTechnician).hasValue());
+        auto chain = store.activeChain();
+        QVERIFY2(chain.hasValue(), qPrintable(chain ? QString() : chain.error().toString()));
+        QVERIFY(chain->has_value());
+        QCOMPARE((**chain).slopesVPerN()[2], doc.elements[2].slopeVPerN);
+        QCOMPARE((**chain).interceptsV()[5], doc.elements[5].interceptV);
+        QCOMPARE((**chain).coupling(), *doc.couplingMatrix);
+
+        // Accepted but not made active: the active one stays in use.
+        CalibrationDocument later = doc;
+        later.elements[2].slopeVPerN *= 1.5;
+        QVERIFY(store.accept(later, kTechnician, false).hasValue());
+        QCOMPARE((**store.activeChain()).slopesVPerN()[2], doc.elements[2].slopeVPerN);
+    }
+
     void persistsAcrossReopen()
     {
         QTemporaryDir dir;
