@@ -52,6 +52,7 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
         return ok.error();
     ForceReader forces(sensor, cell->chain());
     AssemblyController controller(robot, forces, options.profile, AssemblyGeometry::of(config));
+    const OracleMoves::Capture capture = OracleMoves::measureCapture(config);
 
     learning::ExperienceBase base;
     std::unordered_set<learning::StateKey> visited;
@@ -103,7 +104,7 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
 
         AssemblyResult r = AssemblyResult::of(i, rec, tally, options.profile.gradingExcludeFirst,
                                               static_cast<std::int64_t>(base.stateCount()));
-        r.oracleMoves = OracleMoves::count(cell->partErrors(), config.part, options.profile).total();
+        r.oracleMoves = OracleMoves::count(*cell, options.profile, capture).total();
         if (progress)
             progress(r);
         report.assemblies.push_back(std::move(r));

@@ -10,8 +10,15 @@ using learning::MoveKind;
 using learning::MoveOutcome;
 
 namespace {
-/// Lateral level (Fx, Fy, Mx, My) from which the insertion corrects before it goes on.
+/// Lateral level (Fx, Fy, Mx, My) from which the insertion of a splined shaft corrects before it
+/// goes on, and from which a side load counts as a missed hole in fine motion (no phase probe,
+/// no guarded push first). Level 3 for the insertion was tried: over seeds 1-16 it made no
+/// difference beyond the noise (1.95 against 2.08 moves per oracle move, 99.8 % against 100 %).
 constexpr int kCorrectFromLevel = 2;
+/// The plain shaft is not corrected before its free insertion whatever the side load: the round
+/// chamfer and the PCD's lateral compliance take it up (over seeds 1-16: success 100 % either
+/// way, 1.9 -> 1.3 moves per oracle move), and the guarded insertion stops at the thresholds.
+constexpr int kPlainCorrectFromLevel = learning::kMaxLevel + 1;
 /// Failed corrective moves in fine motion after which the spiral search takes over. Our choice:
 /// the two sizes of both signs of one axis and the rotation pair.
 constexpr int kFineFailureBudget = 6;
@@ -52,6 +59,7 @@ void LearnedStrategy::beginAssembly(int)
     m_probeRounds = 0;
     m_probeSign = 0;
     m_probing = false;
+    m_meshSteps.reset();
     m_spiralling = false;
     m_spiralPass = 0;
     m_spiralX = 0;
@@ -126,19 +134,21 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
     if (phase == learning::TaskPhase::FineMotion && (m_spiralling || m_fineFailures >= kFineFailureBudget)) {
         // The corrective moves keep failing (or the spiral has begun): the hole was missed, and a
         // systematic search finds it where state-by-state corrections wander (§5.6, Fig. 5.9).
-        // It searches at the nominal phase: the probes turned away from it.
+        // It searches at the phase where a probe felt the teeth bite, or else at the nominal one.
         const int at = stepsFromNominal(now);
-        if (!m_spiralling && at != 0) {
+        const int meshAt = m_meshSteps.value_or(0);
+        if (!m_spiralling && at != meshAt) {
             m_spiralling = true;
-            return turn(at, 0);
+            return turn(at, meshAt);
         }
         return spiralMove(now);
     }
     if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed
-        && lateralLevel() < kCorrectFromLevel) {
+        && lateralLevel() < (now.splined ? kCorrectFromLevel : kPlainCorrectFromLevel)) {
         // Below every threshold and with little side load the insertion goes on (§6.5): by
-        // steps, or by the free insertion an example taught. A side load of level 2 or more is
-        // corrected first: the tilt it means is how a two-point contact and a wedge begin (§5.1).
+        // steps, or by the free insertion an example taught. A strong side load on a splined
+        // shaft is corrected first: the tilt it means is how a two-point contact and a wedge of
+        // the teeth begin (§5.1).
         // The free insertion is one guarded command that stops at the thresholds itself; steps
         // only where it has already stalled in this state during this assembly.
         m_search = {};
@@ -158,6 +168,8 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
         if (m_probes == 1)
             sign = -m_probeSign;
+        if (const int fz = now.state.level(2); fz <= -3)
+            return Move(MoveKind::RetractZ, -fz - 2); // pressed hard: ease off so that the teeth can turn
         const int at = stepsFromNominal(now);
         const int target = sign * std::max(1, m_limitSteps - 2);
         m_probeSign = sign;
@@ -298,18 +310,27 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         m_probing = false; // the next probe, or what the new state says, is decided in nextMove
         if (after.state == before.state)
             return;
-        if (learning::LevelWeights::succeeded(before.e, after.e))
-            m_probes = 3; // this phase eased the load: the teeth are biting; stay and go on from here
+        if (after.state.magnitude(2) < before.state.magnitude(2)) {
+            // This phase eased the axial load: the teeth are biting. Stay and go on from here (a
+            // side load that comes with it is corrected next); a spiral later searches at this
+            // phase. E alone is no evidence: a side level flickering down lowers it too.
+            m_probes = 3;
+            m_meshSteps = stepsFromNominal(after);
+        }
         m_search = {};
         return;
     }
-    if (outcome == MoveOutcome::Succeeded && move.isTranslation() && after.splined && after.compressed
-        && after.state.level(5) == 0 && m_probes >= 2 && m_probeRounds < 2
+    const bool overTheHole = (outcome == MoveOutcome::Succeeded && move.isTranslation())
+        || (move.kind == MoveKind::GuardedInsert && outcome == MoveOutcome::Stalled
+            && phase(after) == learning::TaskPhase::FineMotion);
+    if (overTheHole && after.splined && after.compressed && after.state.level(5) == 0 && m_probes >= 2
+        && m_probeRounds < 2
         && std::max({after.state.magnitude(0), after.state.magnitude(1), after.state.magnitude(3),
                      after.state.magnitude(4)})
             < kCorrectFromLevel) {
-        // A lateral correction brought the shaft over the hole, and it is still held up: on the
-        // teeth at the wrong phase. Probe the phase again here (once more at most).
+        // A lateral correction brought the shaft over the hole (or a push found it there), and it
+        // is still held up: on the teeth at the wrong phase. Probe the phase again here (once
+        // more at most).
         m_probes = 0;
         ++m_probeRounds;
         m_search = {};

@@ -1,6 +1,8 @@
 #include "core/assembly/OracleMoves.h"
 
+#include "core/assembly/AssemblyGeometry.h"
 #include "core/learning/Move.h"
+#include "core/sim/SimulatedCell.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,20 +10,83 @@
 
 namespace sc::core::assembly {
 
-double OracleMoves::captureRadiusM(const sim::PartProfile &part)
+OracleMoves::Capture OracleMoves::geometricCapture(const sim::PartProfile &part)
 {
-    return part.chamferSumM() + 0.5 * part.diametralClearanceM;
+    Capture c;
+    c.radiusM = part.chamferSumM() + 0.5 * part.diametralClearanceM; // Eq. 5.2's W
+    c.angleRad = part.isSpline()
+        ? (2.0 * part.toothChamferWidthM + 0.5 * part.diametralClearanceM) / part.toothMeanRadiusM()
+        : std::numeric_limits<double>::infinity();
+    return c;
 }
 
-double OracleMoves::captureAngleRad(const sim::PartProfile &part)
+OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config)
 {
-    if (!part.isSpline())
-        return std::numeric_limits<double>::infinity();
-    return (2.0 * part.toothChamferWidthM + 0.5 * part.diametralClearanceM) / part.toothMeanRadiusM();
+    Capture c = geometricCapture(config.part);
+    sim::SimulatedCellConfig ideal = config;
+    ideal.robot.errorsEnabled = false;
+    ideal.sensorNoise = false;
+    auto created = sim::SimulatedCell::create(ideal);
+    if (!created)
+        return c; // the cell refuses this config anyway; the geometric regions stay
+    sim::SimulatedCell &cell = **created;
+    cell.setPartErrors(sim::PartErrors {});
+    // The descent the controller makes: the approach's guarded steps from the approach height,
+    // on to 2 mm below the face (below the entry chamfers: a shaft still on the face there did
+    // not enter). Where the first contact falls on the chamfer edge depends on where the steps
+    // fall relative to the face, which the robot's Z offset shifts; the widest of five step
+    // phases is taken, so that the count stays a lower bound.
+    const AssemblyGeometry geometry = AssemblyGeometry::of(config);
+    const double stepM = std::max(geometry.guardStepM, 1e-5);
+    constexpr double kDepthM = 2e-3;
+    constexpr int kPhases = 5;
+    const sim::RobotProfile &robot = cell.config().robot;
+    const auto entersFrom = [&](double x, double startDepthM) {
+        cell.resetPcd();
+        for (double depth = startDepthM; depth < kDepthM + 0.5 * stepM; depth += stepM)
+            if (!cell.moveTo({robot.holeX + x, robot.holeY, -std::min(depth, kDepthM), 0.0}))
+                return false;
+        return !cell.dislocated() && cell.solution().kind != sim::ContactKind::Face;
+    };
+    const auto enters = [&](double x) {
+        for (int k = 0; k < kPhases; ++k)
+            if (entersFrom(x, -geometry.approachHeightM - stepM * k / kPhases))
+                return true;
+        return false;
+    };
+    // Bisection between a bound that enters and one that is clearly held up.
+    const auto widest = [&](double from, double span, double tolerance, auto &&at) {
+        double in = from;
+        double out = from + span;
+        if (!at(in) || at(out))
+            return from; // not the expected shape: keep the lower bound
+        while (out - in > tolerance) {
+            const double mid = 0.5 * (in + out);
+            (at(mid) ? in : out) = mid;
+        }
+        return in;
+    };
+    c.radiusM = widest(0.9 * c.radiusM, 0.5e-3, 1e-6, enters);
+    return c;
+}
+
+OracleMoves::Breakdown OracleMoves::count(const sim::SimulatedCell &cell,
+                                          const learning::TuningProfile &profile, const Capture &capture)
+{
+    const sim::RobotProfile &r = cell.config().robot;
+    Robot robot;
+    robot.biasX = cell.robotBiasX();
+    robot.biasY = cell.robotBiasY();
+    if (r.errorsEnabled) {
+        robot.repeatabilityM = r.repeatabilityM;
+        robot.thetaRepeatabilityRad = r.thetaRepeatabilityRad;
+    }
+    return count(cell.partErrors(), cell.config().part, profile, robot, capture);
 }
 
 OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const sim::PartProfile &part,
-                                          const learning::TuningProfile &profile)
+                                          const learning::TuningProfile &profile, const Robot &robot,
+                                          const Capture &capture)
 {
     Breakdown b;
     const int largest = profile.searchSizes.empty()
@@ -30,13 +95,16 @@ OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const s
     // Lateral: the fewest axis moves (each up to `largest` increments) to a lattice point inside
     // the capture circle.
     const double inc = profile.increments.xy;
-    const double radius = captureRadiusM(part);
-    if (std::hypot(errors.dx, errors.dy) > radius) {
-        const int reach = static_cast<int>(std::ceil((std::hypot(errors.dx, errors.dy) + radius) / inc)) + 1;
+    // Where the hole is relative to the shaft at the nominal pose (the robot's offset moves the shaft).
+    const double ex = errors.dx - robot.biasX;
+    const double ey = errors.dy - robot.biasY;
+    const double radius = capture.radiusM + std::hypot(robot.repeatabilityM, robot.repeatabilityM);
+    if (std::hypot(ex, ey) > radius) {
+        const int reach = static_cast<int>(std::ceil((std::hypot(ex, ey) + radius) / inc)) + 1;
         int best = std::numeric_limits<int>::max();
         for (int a = -reach; a <= reach; ++a) {
             for (int c = -reach; c <= reach; ++c) {
-                if (std::hypot(errors.dx - a * inc, errors.dy - c * inc) > radius)
+                if (std::hypot(ex - a * inc, ey - c * inc) > radius)
                     continue;
                 const int moves
                     = (std::abs(a) + largest - 1) / largest + (std::abs(c) + largest - 1) / largest;
@@ -48,12 +116,12 @@ OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const s
     if (part.isSpline()) {
         const double pitch = part.splinePitchRad();
         double p = std::remainder(errors.phase, pitch); // −pitch/2 … pitch/2
-        const double capture = captureAngleRad(part);
-        if (std::abs(p) > capture) {
+        const double captureAngle = capture.angleRad + robot.thetaRepeatabilityRad;
+        if (std::abs(p) > captureAngle) {
             // One command turns up to Move::kMaxSteps increments: the rotation searches jump
             // that far (to the other side of the limit), so the oracle may too.
             const double step = profile.increments.theta * learning::Move::kMaxSteps;
-            b.rotation = static_cast<int>(std::ceil((std::abs(p) - capture) / step - 1e-9));
+            b.rotation = static_cast<int>(std::ceil((std::abs(p) - captureAngle) / step - 1e-9));
         }
     }
     return b;

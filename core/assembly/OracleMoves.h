@@ -4,6 +4,11 @@
 #include "core/sim/PartErrors.h"
 #include "core/sim/PartProfile.h"
 
+namespace sc::core::sim {
+class SimulatedCell;
+struct SimulatedCellConfig;
+} // namespace sc::core::sim
+
 namespace sc::core::assembly {
 
 /**
@@ -12,12 +17,24 @@ namespace sc::core::assembly {
  *
  * Counted like the controller counts (a move is one command; approach and free insertion are
  * one guarded command each, §5.7), with the profile's increments and its largest search size:
- * 1 approach + the fewest lateral moves that bring the shaft axis inside the chamfers' capture
- * radius + the fewest rotations that bring the spline phase inside the tooth chamfers' capture
- * angle + 1 insertion. The capture regions are the geometric ones (Eq. 5.2's W = the sum of
- * the chamfer widths plus half the clearance; the tooth-chamfer width over the mean tooth
- * radius), which are at least what the simulated physics captures, so the count is a lower
- * bound: an assembly that uses fewer moves would mean the counting is wrong.
+ * 1 approach + the fewest lateral moves that bring the shaft axis inside the capture radius +
+ * the fewest rotations that bring the spline phase inside the capture angle + 1 insertion.
+ *
+ * The lateral capture radius is measured on the simulated physics (measureCapture): the largest
+ * offset from which the approach's descent still enters the hole instead of landing on its face.
+ * It is wider than the geometric one (Eq. 5.2's W = the sum of the chamfer widths plus half the
+ * clearance) because the PCD tilts under the entry-chamfer load and carries the tip further in;
+ * counting with W let plain shafts succeed in fewer moves than the "limit". The phase capture
+ * angle stays the geometric one (the tooth-chamfer width over the mean tooth radius): whether
+ * a phase error inside it meshes depends on how hard the insertion pushes against the PCD's
+ * torsion spring, and the guarded insertion pushes to the Fz threshold, so the geometric angle
+ * is the generous (lower-bound) reading.
+ *
+ * The shaft's offset from the hole is the part's error less the robot's constant accuracy
+ * offset (the tool is really where the robot puts it, Table XII), and the capture regions are
+ * widened by the robot's repeatability (3σ of the per-move error): a lucky move can land a
+ * shaft that far beyond them, and the count has to stay a lower bound for it too. An assembly
+ * that uses fewer moves would mean the counting is wrong.
  */
 class OracleMoves
 {
@@ -31,12 +48,35 @@ public:
         int total() const { return approach + lateral + rotation + insertion; }
     };
 
+    /// The robot's errors that move the shaft relative to where it is commanded.
+    struct Robot
+    {
+        double biasX = 0.0; ///< constant accuracy offset, m
+        double biasY = 0.0;
+        double repeatabilityM = 0.0; ///< 3σ of the per-move lateral error
+        double thetaRepeatabilityRad = 0.0; ///< 3σ of the per-move rotation error
+    };
+
+    /// Where a vertical descent still enters the hole.
+    struct Capture
+    {
+        double radiusM = 0.0; ///< lateral offset of the shaft axis from the hole axis
+        double angleRad = 0.0; ///< spline phase error (infinite for a plain shaft)
+    };
+
+    /// @brief The capture regions of @p config's parts and PCD: the radius measured by the
+    /// approach's guarded descents of an ideal robot (no errors, no noise) to 2 mm below the top
+    /// face, bisected to 1 µm; the geometric phase angle.
+    static Capture measureCapture(const sim::SimulatedCellConfig &config);
+    /// @brief The geometric capture regions (the chamfers alone), a lower bound of the measured ones.
+    static Capture geometricCapture(const sim::PartProfile &part);
+
     static Breakdown count(const sim::PartErrors &errors, const sim::PartProfile &part,
-                           const learning::TuningProfile &profile);
-    /// Capture radius of the lateral error, m.
-    static double captureRadiusM(const sim::PartProfile &part);
-    /// Capture angle of the spline phase, rad.
-    static double captureAngleRad(const sim::PartProfile &part);
+                           const learning::TuningProfile &profile, const Robot &robot,
+                           const Capture &capture);
+    /// @brief The count for the parts in @p cell, with its robot's errors.
+    static Breakdown count(const sim::SimulatedCell &cell, const learning::TuningProfile &profile,
+                           const Capture &capture);
 };
 
 } // namespace sc::core::assembly

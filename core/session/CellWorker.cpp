@@ -117,6 +117,7 @@ void CellWorker::connectCell(const CellSettings &settings)
             return;
         }
         m_simCell = std::move(*cell);
+        m_capture = assembly::OracleMoves::measureCapture(m_simCell->config());
         m_robot = std::make_unique<sim::SimulatedRobotLink>(m_simCell);
         m_sensor = std::make_unique<sim::SimulatedSensorLink>(m_simCell);
     } else {
@@ -310,9 +311,7 @@ assembly::AssemblyResult CellWorker::runOne(int index)
         = assembly::AssemblyResult::of(index, rec, tally, m_profile.gradingExcludeFirst,
                                        static_cast<std::int64_t>(m_experience.stateCount()));
     if (m_simCell)
-        r.oracleMoves
-            = assembly::OracleMoves::count(m_simCell->partErrors(), m_simCell->config().part, m_profile)
-                  .total();
+        r.oracleMoves = assembly::OracleMoves::count(*m_simCell, m_profile, m_capture).total();
     return r;
 }
 

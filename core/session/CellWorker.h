@@ -3,6 +3,7 @@
 #include "calibration/SensorChain.h"
 #include "core/access/Session.h"
 #include "core/assembly/AssemblyResult.h"
+#include "core/assembly/OracleMoves.h"
 #include "core/cell/RobotLink.h"
 #include "core/cell/SensorLink.h"
 #include "core/learning/ExperienceBase.h"
@@ -111,6 +112,7 @@ private:
     std::unordered_set<learning::StateKey> m_visited;
 
     std::shared_ptr<sim::SimulatedCell> m_simCell; ///< set for the simulated cell
+    assembly::OracleMoves::Capture m_capture; ///< of m_simCell's parts (the oracle's regions)
     std::unique_ptr<cell::RobotLink> m_robot;
     std::unique_ptr<cell::SensorLink> m_sensor;
     std::unique_ptr<assembly::ForceReader> m_forces;

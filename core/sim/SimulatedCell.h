@@ -62,6 +62,10 @@ public:
     void setPartErrors(const PartErrors &errors);
     /// True errors of the parts in the cell (the oracle's knowledge).
     const PartErrors &partErrors() const { return m_partErrors; }
+    /// This robot's constant accuracy offset (Table XII), m: the tool is really there relative to
+    /// where it is commanded (zero when the robot errors are off; the oracle's knowledge).
+    double robotBiasX() const { return m_biasX; }
+    double robotBiasY() const { return m_biasY; }
     /// Where the hole really is (base frame; theta = its spline phase).
     cell::Pose holeActual() const;
 

@@ -178,6 +178,38 @@ private Q_SLOTS:
         QVERIFY2(rotations >= 1 && rotations <= 2, qPrintable(QString::number(rotations)));
     }
 
+    void probeThatBitesWithASideLoadStays_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("dyMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Inside the lateral capture but off centre, and beyond the tooth-chamfer capture: at the
+        // right end the teeth bite (Fz eases) while the offset raises a side load (E rises).
+        QTest::newRow("+X, -6.6°") << 0.85 << 0.0 << -6.6;
+        QTest::newRow("-Y, +6.5°") << 0.0 << -0.8 << 6.5;
+        QTest::newRow("diagonal, -7.5°") << 0.55 << 0.55 << -7.5;
+    }
+    void probeThatBitesWithASideLoadStays()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, dyMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        checkRecords(rec);
+        // Approach, at most two probes, the side-load corrections, the insertion: no spiral (a
+        // spiral takes 30 moves or more; before the probe judged by Fz, "+X, -6.6°" took 96).
+        QString trace;
+        for (const auto &m : rec.moves)
+            trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
+                         .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
+                         .arg(static_cast<int>(m.outcome));
+        QVERIFY2(rec.moves.size() <= 10, qPrintable(trace));
+    }
+
     void missedHoleAtTheWrongPhaseIsFound_data()
     {
         QTest::addColumn<double>("dxMm");

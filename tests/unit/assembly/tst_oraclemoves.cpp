@@ -1,0 +1,132 @@
+// The oracle of issue 5: capture regions measured on the simulated physics (a descent just
+// inside enters while one just outside lands on the face; wider than the chamfers), and the
+// count from a part's errors, the robot's offset and its repeatability.
+#include "core/assembly/OracleMoves.h"
+#include "core/sim/SimulatedCell.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace sc::core;
+using assembly::OracleMoves;
+
+namespace {
+
+constexpr double kMm = 1e-3;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+sim::SimulatedCellConfig configFor(const QString &part)
+{
+    sim::SimulatedCellConfig c;
+    c.part = part == QLatin1String("plain") ? sim::PartProfile::plain() : sim::PartProfile::spline();
+    return c;
+}
+
+/// Whether the ideal robot's approach descent (0.2 mm guarded steps from 5 mm above the face,
+/// at any of five step phases) at offset x reaches 2 mm below the face off the face.
+bool enters(const sim::SimulatedCellConfig &config, double x)
+{
+    sim::SimulatedCellConfig ideal = config;
+    ideal.robot.errorsEnabled = false;
+    ideal.sensorNoise = false;
+    auto created = sim::SimulatedCell::create(ideal);
+    if (!created)
+        return false;
+    sim::SimulatedCell &cell = **created;
+    cell.setPartErrors({});
+    const double hx = cell.config().robot.holeX + x;
+    const double hy = cell.config().robot.holeY;
+    for (int phase = 0; phase < 5; ++phase) {
+        cell.resetPcd();
+        bool reached = true;
+        for (int k = 0; reached; ++k) {
+            const double depth = std::min(-5 * kMm - 0.04 * kMm * phase + 0.2 * kMm * k, 2 * kMm);
+            reached = cell.moveTo({hx, hy, -depth, 0.0}).hasValue();
+            if (depth >= 2 * kMm)
+                break;
+        }
+        if (reached && !cell.dislocated() && cell.solution().kind != sim::ContactKind::Face)
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+class TstOracleMoves : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void measuredCaptureIsThePhysicalOne_data()
+    {
+        QTest::addColumn<QString>("part");
+        QTest::newRow("spline") << QStringLiteral("spline");
+        QTest::newRow("plain") << QStringLiteral("plain");
+    }
+    void measuredCaptureIsThePhysicalOne()
+    {
+        QFETCH(QString, part);
+        const auto config = configFor(part);
+        const auto geometric = OracleMoves::geometricCapture(config.part);
+        const auto measured = OracleMoves::measureCapture(config);
+        qInfo("%s: capture radius %.4f mm (chamfers %.4f mm)", qPrintable(part), measured.radiusM / kMm,
+              geometric.radiusM / kMm);
+        // The PCD tilts under the chamfer load and carries the tip further in than the chamfers reach.
+        QVERIFY(measured.radiusM > geometric.radiusM);
+        QVERIFY(measured.radiusM < geometric.radiusM + 0.5 * kMm);
+        QVERIFY(enters(config, measured.radiusM - 2e-6));
+        QVERIFY(!enters(config, measured.radiusM + 5e-6));
+        QCOMPARE(measured.angleRad, geometric.angleRad);
+    }
+
+    void count_data()
+    {
+        // Capture 1 mm and 4°; increments 0.5 mm and 1° (15 per command); search sizes 1, 2.
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("dyMm");
+        QTest::addColumn<double>("phaseDeg");
+        QTest::addColumn<double>("biasXMm");
+        QTest::addColumn<double>("repeatMm");
+        QTest::addColumn<int>("lateral");
+        QTest::addColumn<int>("rotation");
+        QTest::newRow("centred") << 0.0 << 0.0 << 0.0 << 0.0 << 0.0 << 0 << 0;
+        QTest::newRow("inside the capture") << 0.7 << 0.7 << 3.9 << 0.0 << 0.0 << 0 << 0;
+        QTest::newRow("one increment out") << 1.3 << 0.0 << 0.0 << 0.0 << 0.0 << 1 << 0;
+        QTest::newRow("two increments in one move") << 1.9 << 0.0 << 0.0 << 0.0 << 0.0 << 1 << 0;
+        QTest::newRow("both axes") << 1.3 << -1.3 << 0.0 << 0.0 << 0.0 << 2 << 0;
+        QTest::newRow("robot offset brings it in") << 1.05 << 0.0 << 0.0 << 0.07 << 0.0 << 0 << 0;
+        QTest::newRow("robot offset takes it out") << -0.98 << 0.0 << 0.0 << 0.07 << 0.0 << 1 << 0;
+        QTest::newRow("within the repeatability") << 1.02 << 0.0 << 0.0 << 0.0 << 0.0254 << 0 << 0;
+        QTest::newRow("phase out by one command") << 0.0 << 0.0 << 10.0 << 0.0 << 0.0 << 0 << 1;
+        QTest::newRow("phase wraps at the pitch") << 0.0 << 0.0 << 58.0 << 0.0 << 0.0 << 0 << 0;
+        QTest::newRow("phase out by two commands") << 0.0 << 0.0 << 25.0 << 0.0 << 0.0 << 0 << 2;
+    }
+    void count()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, dyMm);
+        QFETCH(double, phaseDeg);
+        QFETCH(double, biasXMm);
+        QFETCH(double, repeatMm);
+        QFETCH(int, lateral);
+        QFETCH(int, rotation);
+        sim::PartErrors e;
+        e.dx = dxMm * kMm;
+        e.dy = dyMm * kMm;
+        e.phase = phaseDeg * kDeg;
+        OracleMoves::Robot robot;
+        robot.biasX = biasXMm * kMm;
+        robot.repeatabilityM = repeatMm * kMm;
+        const OracleMoves::Capture capture {1.0 * kMm, 4.0 * kDeg};
+        const auto b = OracleMoves::count(e, sim::PartProfile::spline(), {}, robot, capture);
+        QCOMPARE(b.lateral, lateral);
+        QCOMPARE(b.rotation, rotation);
+        QCOMPARE(b.total(), 2 + lateral + rotation);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstOracleMoves)
+#include "tst_oraclemoves.moc"
