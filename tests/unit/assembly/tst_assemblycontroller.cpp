@@ -178,53 +178,31 @@ private Q_SLOTS:
         QVERIFY2(rotations >= 1 && rotations <= 2, qPrintable(QString::number(rotations)));
     }
 
-    void probeThatBitesWithASideLoadStays_data()
+    void offCentreAtTheWrongPhaseIsFound_data()
     {
         QTest::addColumn<double>("dxMm");
         QTest::addColumn<double>("dyMm");
         QTest::addColumn<double>("phaseDeg");
-        // Inside the lateral capture but off centre, and beyond the tooth-chamfer capture: at the
-        // right end the teeth bite (Fz eases) while the offset raises a side load (E rises).
-        QTest::newRow("+X, -6.6°") << 0.85 << 0.0 << -6.6;
-        QTest::newRow("-Y, +6.5°") << 0.0 << -0.8 << 6.5;
-        QTest::newRow("diagonal, -7.5°") << 0.55 << 0.55 << -7.5;
+        QTest::addColumn<int>("maxMoves"); // 0: no bound
+        // Beyond the lateral capture (1.106 mm measured, OracleMoves) and beyond the tooth-chamfer
+        // capture (4.6°) at once: the hole is missed, and then the phase.
+        QTest::newRow("missed, +X, +8°") << 1.3 << 0.0 << 8.0 << 0;
+        QTest::newRow("missed, -Y, -8°") << 0.0 << -1.3 << -8.0 << 0;
+        QTest::newRow("missed, diagonal, +7°") << -0.95 << 0.95 << 7.0 << 0;
+        // Inside the lateral capture but off centre: at the right end the teeth bite (Fz eases)
+        // while the offset raises a side load (E rises). Approach, at most two probes, the
+        // side-load corrections, the insertion: no spiral (a spiral takes 30 moves or more;
+        // before the probe was judged by Fz, "+X, -6.6°" took 96).
+        QTest::newRow("biting, +X, -6.6°") << 0.85 << 0.0 << -6.6 << 10;
+        QTest::newRow("biting, -Y, +6.5°") << 0.0 << -0.8 << 6.5 << 10;
+        QTest::newRow("biting, diagonal, -7.5°") << 0.55 << 0.55 << -7.5 << 10;
     }
-    void probeThatBitesWithASideLoadStays()
+    void offCentreAtTheWrongPhaseIsFound()
     {
         QFETCH(double, dxMm);
         QFETCH(double, dyMm);
         QFETCH(double, phaseDeg);
-        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
-        learning::ExperienceBase base;
-        assembly::LearnedStrategy strategy(rig.profile, base, 1);
-        const auto rec = rig.controller->run(strategy, 0);
-        QVERIFY2(rec.success, qPrintable(rec.abortReason));
-        checkRecords(rec);
-        // Approach, at most two probes, the side-load corrections, the insertion: no spiral (a
-        // spiral takes 30 moves or more; before the probe judged by Fz, "+X, -6.6°" took 96).
-        QString trace;
-        for (const auto &m : rec.moves)
-            trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
-                         .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
-                         .arg(static_cast<int>(m.outcome));
-        QVERIFY2(rec.moves.size() <= 10, qPrintable(trace));
-    }
-
-    void missedHoleAtTheWrongPhaseIsFound_data()
-    {
-        QTest::addColumn<double>("dxMm");
-        QTest::addColumn<double>("dyMm");
-        QTest::addColumn<double>("phaseDeg");
-        // Beyond the chamfers (1.025 mm capture) and beyond the tooth-chamfer capture (4.6°) at once.
-        QTest::newRow("+X, +8°") << 1.3 << 0.0 << 8.0;
-        QTest::newRow("-Y, -8°") << 0.0 << -1.3 << -8.0;
-        QTest::newRow("diagonal, +7°") << -0.95 << 0.95 << 7.0;
-    }
-    void missedHoleAtTheWrongPhaseIsFound()
-    {
-        QFETCH(double, dxMm);
-        QFETCH(double, dyMm);
-        QFETCH(double, phaseDeg);
+        QFETCH(int, maxMoves);
         Rig rig(errors(dxMm, dyMm, phaseDeg), true);
         learning::ExperienceBase base;
         assembly::LearnedStrategy strategy(rig.profile, base, 1);
@@ -234,6 +212,14 @@ private Q_SLOTS:
         for (const auto &m : rec.moves)
             QVERIFY(std::abs(m.commanded.theta)
                     <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9);
+        if (maxMoves > 0) {
+            QString trace;
+            for (const auto &m : rec.moves)
+                trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
+                             .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
+                             .arg(static_cast<int>(m.outcome));
+            QVERIFY2(rec.moves.size() <= std::size_t(maxMoves), qPrintable(trace));
+        }
     }
 
     void heldUpAtTheEntryIsNotAJam()
