@@ -1,5 +1,7 @@
 // splinecell-cli calibrate …: the built program on the shipped files — exit codes and the JSON
 // shapes of issue 3 — and clear refusals of bad input.
+#include "tests/support/ProgramRun.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -13,30 +15,17 @@
 
 namespace {
 
-struct Run
+struct Run : sc::tests::ProgramRun
 {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
     QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
 };
 
 Run cli(const QStringList &args, const QString &dataHome = {})
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("XDG_DATA_HOME"),
-               dataHome.isEmpty() ? QDir::tempPath() + QStringLiteral("/splinecell-calibratecli-test")
-                                  : dataHome);
-    env.remove(QStringLiteral("SPLINECELL_PASSWORD"));
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.dataHome
+        = dataHome.isEmpty() ? QDir::tempPath() + QStringLiteral("/splinecell-calibratecli-test") : dataHome;
+    return {sc::tests::runCli(args, o)};
 }
 
 const QString kData = QStringLiteral(SPLINECELL_SOURCE_DIR "/calibration/data/");

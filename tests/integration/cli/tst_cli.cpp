@@ -2,6 +2,8 @@
 
 #include "splinecell/Version.h"
 
+#include "tests/support/ProgramRun.h"
+
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
@@ -14,30 +16,15 @@
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = sc::tests::ProgramRun;
 
 Run runProgram(const QString &program, const QStringList &args, const QString &workDir = {})
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("XDG_DATA_HOME"),
-               QDir::tempPath() + QStringLiteral("/splinecell-cli-test-data"));
-    p.setProcessEnvironment(env);
-    if (!workDir.isEmpty())
-        p.setWorkingDirectory(workDir);
-    p.start(program, args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.dataHome = QDir::tempPath() + QStringLiteral("/splinecell-cli-test-data");
+    o.workDir = workDir;
+    o.offscreen = true;
+    return sc::tests::runProgram(program, args, o);
 }
 
 Run cli(const QStringList &args)

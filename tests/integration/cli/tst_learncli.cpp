@@ -1,6 +1,8 @@
 // `splinecell-cli learn` (issue 5): the JSON document exactly as specified, the oracle as a
 // lower bound, accumulation across runs in one database file, --fresh needing the engineer
 // level, and usage errors.
+#include "tests/support/ProgramRun.h"
+
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,31 +15,16 @@
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = sc::tests::ProgramRun;
 
 Run cli(const QStringList &args, const QString &password = {}, const QByteArray &stdinText = {})
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("XDG_DATA_HOME"),
-               QDir::tempPath() + QStringLiteral("/splinecell-learn-test-data"));
-    if (!password.isEmpty())
-        env.insert(QStringLiteral("SPLINECELL_PASSWORD"), password);
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    p.write(stdinText);
-    p.closeWriteChannel();
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.stdinText = stdinText;
+    o.password = password;
+    o.dataHome = QDir::tempPath() + QStringLiteral("/splinecell-learn-test-data");
+    o.timeoutMs = 300000;
+    return sc::tests::runCli(args, o);
 }
 
 qint64 assembliesIn(const QString &path)

@@ -4,6 +4,8 @@
 #include "core/live/TareStore.h"
 #include "core/storage/Database.h"
 
+#include "tests/support/ProgramRun.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -16,29 +18,14 @@
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = sc::tests::ProgramRun;
 
 Run cli(const QStringList &args, const QByteArray &stdinText = {}, const QString &password = {})
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("SPLINECELL_PASSWORD"));
-    if (!password.isEmpty())
-        env.insert(QStringLiteral("SPLINECELL_PASSWORD"), password);
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    p.write(stdinText);
-    p.closeWriteChannel();
-    if (!p.waitForFinished(120000))
-        p.kill();
-    p.waitForFinished();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.stdinText = stdinText;
+    o.password = password;
+    return sc::tests::runCli(args, o);
 }
 
 } // namespace

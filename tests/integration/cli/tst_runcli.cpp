@@ -2,6 +2,8 @@
 // whole assemblies over serial with the `learn` report, and faults injected mid-assembly — a
 // clear error, the shaft retracted when the robot still answers, no hang, the database
 // consistent.
+#include "tests/support/ProgramRun.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -16,12 +18,7 @@
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = sc::tests::ProgramRun;
 
 /// The emulator, serving both protocols on pseudo-terminals in @p dir until destroyed.
 class Emulator
@@ -67,14 +64,9 @@ private:
 
 Run cli(const QStringList &args)
 {
-    QProcess p;
-    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.timeoutMs = 300000;
+    return sc::tests::runCli(args, o);
 }
 
 /// Rows of a query on @p path, through a connection of this test.

@@ -8,6 +8,8 @@
 #include "core/storage/Database.h"
 #include "core/storage/ExperienceStore.h"
 
+#include "tests/support/ProgramRun.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -24,29 +26,16 @@ using sc::core::learning::TuningProfile;
 
 namespace {
 
-struct Run
+struct Run : sc::tests::ProgramRun
 {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
     QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
 };
 
 Run cli(const QStringList &args, const QString &password = {})
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("SPLINECELL_PASSWORD"));
-    if (!password.isEmpty())
-        env.insert(QStringLiteral("SPLINECELL_PASSWORD"), password);
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    p.closeWriteChannel();
-    if (!p.waitForFinished(120000))
-        p.kill();
-    p.waitForFinished();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    sc::tests::ProgramOptions o;
+    o.password = password;
+    return {sc::tests::runCli(args, o)};
 }
 
 /// @p count assemblies of 8 moves each with known wrenches: 3 moves with Fz beyond −30 N in all.

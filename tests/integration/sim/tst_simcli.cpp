@@ -1,5 +1,7 @@
 // splinecell-cli simulate probe / mesh-sim through a real process: the exact JSON of issue 4,
 // the contact properties for both parts, and the usage errors (exit 2).
+#include "tests/support/ProgramRun.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -12,27 +14,8 @@ class TestSimCli : public QObject
     Q_OBJECT
 
 private:
-    struct Run
-    {
-        int exitCode = -1;
-        QByteArray out;
-        QByteArray err;
-    };
-    static Run cli(const QStringList &args)
-    {
-        QProcess p;
-        p.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-        Run r;
-        if (!p.waitForFinished(120000)) {
-            p.kill();
-            p.waitForFinished();
-            return r;
-        }
-        r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-        r.out = p.readAllStandardOutput();
-        r.err = p.readAllStandardError();
-        return r;
-    }
+    using Run = sc::tests::ProgramRun;
+    static Run cli(const QStringList &args) { return sc::tests::runCli(args, sc::tests::ProgramOptions()); }
     static QJsonObject probe(double x, double y, double t, double d, const QString &part, bool noise = false)
     {
         QStringList a {QStringLiteral("simulate"),
