@@ -72,9 +72,7 @@ private:
     int m_exhaustedSigns = 0; ///< bit 0: + side searched to the limit, bit 1: − side
     std::optional<learning::Move> m_rotating; ///< the rotation search in progress
     std::optional<int> m_meshSteps; ///< phase (increments from nominal) where a probe felt the teeth bite
-    int m_probes = 0;
-    int m_probesMade = 0; ///< phase probes commanded this assembly ///< rotation probes made on
-                          ///< teeth-on-teeth this assembly (at most 2)
+    int m_probes = 0; ///< phase probes made on teeth-on-teeth (2: both ends; 3: probing over)
     int m_probeSign = 0; ///< the way of the last probe
     int m_probeRounds = 0; ///< probe pairs started again after a lateral correction
     bool m_probing = false; ///< the move in progress is a probe

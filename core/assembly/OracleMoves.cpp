@@ -54,19 +54,17 @@ OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig 
                 return true;
         return false;
     };
-    // Bisection between a bound that enters and one that is clearly held up.
-    const auto widest = [&](double from, double span, double tolerance, auto &&at) {
-        double in = from;
-        double out = from + span;
-        if (!at(in) || at(out))
-            return from; // not the expected shape: keep the lower bound
-        while (out - in > tolerance) {
-            const double mid = 0.5 * (in + out);
-            (at(mid) ? in : out) = mid;
-        }
-        return in;
-    };
-    c.radiusM = widest(0.9 * c.radiusM, 0.5e-3, 1e-6, enters);
+    // Bisection to 1 µm between a radius that enters (inside the chamfers) and one 0.5 mm
+    // further out that lands on the face; any other shape keeps the geometric radius.
+    double in = 0.9 * c.radiusM;
+    double out = in + 0.5e-3;
+    if (!enters(in) || enters(out))
+        return c;
+    while (out - in > 1e-6) {
+        const double mid = 0.5 * (in + out);
+        (enters(mid) ? in : out) = mid;
+    }
+    c.radiusM = in;
     return c;
 }
 

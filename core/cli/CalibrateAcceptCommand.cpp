@@ -1,7 +1,6 @@
 #include "core/cli/CalibrateAcceptCommand.h"
 
 #include "calibration/CalibrationDocument.h"
-#include "core/access/AccountStore.h"
 #include "core/cli/CliCredentials.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -34,8 +33,7 @@ int CalibrateAcceptCommand::run(const QCommandLineParser &parser, const QStringL
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     storage::CalibrationStore store(*db);
     auto info = store.accept(*doc, session, !parser.isSet(QStringLiteral("inactive")));
     if (!info) {

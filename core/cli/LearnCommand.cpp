@@ -1,6 +1,5 @@
 #include "core/cli/LearnCommand.h"
 
-#include "core/access/AccountStore.h"
 #include "core/assembly/Campaign.h"
 #include "core/cli/CampaignReportOutput.h"
 #include "core/cli/CliCredentials.h"
@@ -74,8 +73,7 @@ int LearnCommand::run(const QCommandLineParser &parser, const QStringList &posit
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     options.session = session;
 
     // A progress bar on stderr for a person at a terminal; nothing for scripts and logs.

@@ -1,7 +1,6 @@
 #include "core/cli/PayloadSetCommand.h"
 
 #include "calibration/Units.h"
-#include "core/access/AccountStore.h"
 #include "core/cli/CliCredentials.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -90,8 +89,7 @@ int PayloadSetCommand::run(const QCommandLineParser &parser, const QStringList &
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     auto saved = live::TareStore(*db).savePayload(*payload, session);
     if (!saved) {
         out.error(QStringLiteral("payload set: %1").arg(saved.error().toString()));

@@ -1,6 +1,5 @@
 #include "core/cli/ProfileActivateCommand.h"
 
-#include "core/access/AccountStore.h"
 #include "core/cli/CliCredentials.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -43,8 +42,7 @@ int ProfileActivateCommand::run(const QCommandLineParser &parser, const QStringL
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     profiles::ProfileStore store(*db);
     auto info = store.activate(name->first, version, session);
     if (!info) {

@@ -1,6 +1,5 @@
 #include "core/cli/ProfileSaveCommand.h"
 
-#include "core/access/AccountStore.h"
 #include "core/cli/CliCredentials.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -31,8 +30,7 @@ int ProfileSaveCommand::run(const QCommandLineParser &parser, const QStringList 
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     profiles::ProfileStore store(*db);
     auto info = store.save(*profile, session);
     if (!info) {

@@ -1,6 +1,5 @@
 #include "core/cli/RunCommand.h"
 
-#include "core/access/AccountStore.h"
 #include "core/assembly/AssemblyController.h"
 #include "core/assembly/FixedStrategy.h"
 #include "core/assembly/ForceReader.h"
@@ -90,8 +89,7 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
-    const std::unique_ptr<storage::Database> &db = signedIn->db;
-    const access::Session &session = signedIn->session;
+    const auto &[db, session] = *signedIn;
     if (auto allowed = session.require(access::Permission::RunProduction); !allowed) {
         out.error(allowed.error());
         return kExitFailure;

@@ -47,12 +47,10 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
         if (where) {
             cell::Pose target = *where;
             target.z = std::max(target.z, geometry.hole.z + geometry.approachHeightM);
-            if (robot.moveTo(target)) {
+            if (robot.moveTo(target))
                 up = target;
-                break;
-            }
         }
-        if (clock.elapsed() - tried < kRetryMs)
+        if (!up && clock.elapsed() - tried < kRetryMs)
             QThread::msleep(kRetryMs); // an unplugged port fails at once: do not spin on it
     }
     if (!up)
