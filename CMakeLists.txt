@@ -17,6 +17,8 @@ endif()
 
 option(SPLINECELL_WERROR "Treat warnings in SplineCell's own code as errors" ON)
 option(SPLINECELL_BUILD_TESTS "Build the tests" ON)
+option(SPLINECELL_BUILD_UI_TESTS "Build the widget tests (off for builds that run only unit, integration and fault tests)" ON)
+option(SPLINECELL_COMPRESS_DEBUG_INFO "Compress the debug sections of SplineCell's objects and programs (-gz)" ON)
 option(SPLINECELL_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(SPLINECELL_BUILD_BENCHMARKS "Build the Google Benchmark programs (label 'bench', not in the default ctest run)" ON)
 set(SPLINECELL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. 'address,undefined'")

@@ -11,6 +11,15 @@ target_compile_definitions(splinecell_options INTERFACE
 target_include_directories(splinecell_options INTERFACE
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 
+# Debug information is most of a Debug or sanitizer build's size, and every test program carries
+# its own copy of the static libraries' share: compressed, the CI run (two such trees and the
+# fuzz build) fits in about a third of the disk. gdb, ASan's symbolizer and llvm-symbolizer all
+# read compressed sections.
+if(SPLINECELL_COMPRESS_DEBUG_INFO AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(splinecell_options INTERFACE -gz)
+  target_link_options(splinecell_options INTERFACE -gz)
+endif()
+
 if(SPLINECELL_SANITIZE)
   target_compile_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE})

@@ -21,11 +21,13 @@ cmake -S . -B build/debug -G Ninja -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/debug -j"$JOBS"
 ctest --test-dir build/debug --output-on-failure -j"$JOBS" --timeout 900
 stages=$((stages + 1))
+# A CI machine's disk is bounded and its clone is thrown away: the Debug tree has served.
+if [ "${CI:-}" = true ]; then rm -rf build/debug; fi
 
 if [ "${SPLINECELL_SKIP_SANITIZERS:-0}" != 1 ]; then
   echo "== stage 2: AddressSanitizer + UBSan build, unit/integration/fault tests (build/asan)"
   cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSPLINECELL_SANITIZE=address,undefined \
-    -DSPLINECELL_BUILD_BENCHMARKS=OFF
+    -DSPLINECELL_BUILD_BENCHMARKS=OFF -DSPLINECELL_BUILD_UI_TESTS=OFF
   cmake --build build/asan -j"$JOBS"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/asan --output-on-failure -j"$JOBS" --timeout 1800 -L 'unit|integration|fault' \
