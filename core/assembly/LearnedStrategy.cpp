@@ -10,18 +10,25 @@ using learning::MoveKind;
 using learning::MoveOutcome;
 
 namespace {
-/// Lateral level (Fx, Fy, Mx, My) from which the insertion of a splined shaft corrects before it
-/// goes on, and from which a side load counts as a missed hole in fine motion (no phase probe,
-/// no guarded push first). Level 3 for the insertion was tried: over seeds 1-16 it made no
-/// difference beyond the noise (1.95 against 2.08 moves per oracle move, 99.8 % against 100 %).
-constexpr int kCorrectFromLevel = 2;
-/// The plain shaft is not corrected before its free insertion whatever the side load: the round
-/// chamfer and the PCD's lateral compliance take it up (over seeds 1-16: success 100 % either
-/// way, 1.9 -> 1.3 moves per oracle move), and the guarded insertion stops at the thresholds.
-constexpr int kPlainCorrectFromLevel = learning::kMaxLevel + 1;
+/// Lateral level (Fx, Fy, Mx, My) from which a side load counts as a missed hole in fine motion:
+/// no phase probe, no step towards a moment-only contact. Over seeds 1-16 (200 assemblies each,
+/// with the other rules here but before the ease-off of pressed contacts) level 3 and level 2 are
+/// within the noise (1.40 and 1.41 moves per oracle
+/// move); 3 leaves the probes to more of the teeth-on-teeth contacts that a small tilt disturbs.
+constexpr int kMissedHoleLevel = 3;
+/// Lateral level below which a shaft held up after a lateral correction is on the teeth at the
+/// wrong phase, and the phase is probed again.
+constexpr int kOnTheTeethBelowLevel = 2;
 /// Failed corrective moves in fine motion after which the spiral search takes over. Our choice:
 /// the two sizes of both signs of one axis and the rotation pair.
 constexpr int kFineFailureBudget = 6;
+/// Fz level (compression) from which fine motion eases off before a lateral or rotation move:
+/// 20 N and more (5 N regions, TuningProfile).
+constexpr int kEaseOffFromFzLevel = -4;
+/// Lateral steps towards the side a moment-only contact points to, before the phase probes. Over
+/// seeds 1-16 (before the ease-off): none 1.72, one 1.45, two 1.40, three 1.46, four 1.60 moves per oracle
+/// move (spline).
+constexpr int kFaceSteps = 2;
 
 learning::TaskPhase phase(const Observation &o)
 {
@@ -65,6 +72,13 @@ void LearnedStrategy::beginAssembly(int)
     m_spiralX = 0;
     m_spiralY = 0;
     m_fineFailures = 0;
+    m_faceSteps = 0;
+    m_faceStepping = false;
+    m_faceContinue = false;
+    m_faceMove.reset();
+    m_afterEase.reset();
+    m_easing = false;
+    m_pushSpent = false;
 }
 
 void LearnedStrategy::restarted()
@@ -115,6 +129,11 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         m_undoing = true;
         return undo;
     }
+    if (m_afterEase) {
+        const Move m = *m_afterEase;
+        m_afterEase.reset();
+        return m;
+    }
     if (m_rotating) {
         if (auto m = rotationSearch(now, *m_rotating))
             return m;
@@ -143,21 +162,50 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         }
         return spiralMove(now);
     }
-    if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed
-        && lateralLevel() < (now.splined ? kCorrectFromLevel : kPlainCorrectFromLevel)) {
-        // Below every threshold and with little side load the insertion goes on (§6.5): by
-        // steps, or by the free insertion an example taught. A strong side load on a splined
-        // shaft is corrected first: the tilt it means is how a two-point contact and a wedge of
-        // the teeth begin (§5.1).
-        // The free insertion is one guarded command that stops at the thresholds itself; steps
-        // only where it has already stalled in this state during this assembly.
+    if (phase == learning::TaskPhase::Insertion && !now.thresholdCrossed) {
+        // Below every threshold the insertion goes on (§6.5), whatever the side load: the
+        // chamfers and the PCD's lateral compliance take it up, and the guarded insertion stops
+        // at the thresholds itself, where the corrective moves take over. (Correcting a splined
+        // shaft's side loads first, as we did before, cost moves and bought no success: over
+        // seeds 1-16 success was 100 % either way, and 1.56 moves per oracle move correcting from
+        // level 3, 1.42 from level 4, 1.40 never, before the ease-off of pressed contacts.)
+        // The free insertion is one guarded command; steps only where it has already stalled in
+        // this state during this assembly.
         m_search = {};
         if (!failedIn(key, Move(MoveKind::GuardedInsert)))
             return Move(MoveKind::GuardedInsert);
         return Move(MoveKind::InsertZ);
     }
+    if (m_faceContinue) {
+        m_faceContinue = false;
+        if (phase == learning::TaskPhase::FineMotion && m_faceSteps < kFaceSteps) {
+            ++m_faceSteps;
+            m_faceStepping = true;
+            return *m_faceMove;
+        }
+    }
+    const bool momentOnly = now.state.level(0) == 0 && now.state.level(1) == 0
+        && (now.state.level(3) != 0 || now.state.level(4) != 0);
+    if (phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0 && momentOnly
+        && lateralLevel() < kMissedHoleLevel && m_probes == 0 && m_faceSteps < kFaceSteps) {
+        // Held up by a moment with no lateral force: one contact off the shaft's axis, on the
+        // hole's face beside the chamfer. Over the last 50 of seeds 1-16, two in three such
+        // contacts of a splined shaft were a hole missed sideways, not teeth on teeth; the phase
+        // probes that used to come first then all failed. The moment says which side the contact
+        // is on (the profile's corrective moves for Mx and My, read on the face); step towards
+        // the hole, and again while the same moment stays.
+        const bool alongX = now.state.magnitude(4) > now.state.magnitude(3)
+            || (now.state.magnitude(4) == now.state.magnitude(3)
+                && std::abs(now.wrench.my()) >= std::abs(now.wrench.mx()));
+        m_faceAxis = alongX ? 4 : 3;
+        m_faceSign = now.state.level(m_faceAxis) > 0 ? 1 : -1;
+        m_faceMove = m_profile.corrective.forReading(m_faceAxis, m_faceSign);
+        ++m_faceSteps;
+        m_faceStepping = true;
+        return *m_faceMove;
+    }
     if (now.splined && phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0
-        && lateralLevel() < kCorrectFromLevel && m_probes < 2) {
+        && lateralLevel() < kMissedHoleLevel && m_probes < 2) {
         // Teeth resting on teeth: no force says which way to turn (no Mz), and the side loads are
         // too small to mean a missed hole. Probe near both ends of the permitted rotation first:
         // with the tooth-chamfer capture (±4.6° for the default spline) the two probes and the
@@ -192,13 +240,14 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         }
     }
     if (!m_search.active) {
-        if (const auto c = m_experience.lookup(key); c && !failedIn(key, c->move)) {
+        if (const auto c = m_experience.lookup(key);
+            c && !failedIn(key, c->move) && !(m_pushSpent && c->move.kind == MoveKind::GuardedInsert)) {
             m_search = {true, key, {}};
             if (!c->move.isRotation())
-                return c->move;
+                return easedFirst(now, c->move);
             if (m_exhaustedSigns != 3) {
                 if (auto m = rotationSearch(now, c->move))
-                    return m;
+                    return easedFirst(now, *m);
             }
         }
         if (m_experience.isEmpty() && !m_randomDone && !now.state.isQuiet()
@@ -214,10 +263,11 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         const auto origin = learning::State::fromKey(m_search.origin);
         const learning::State &s = origin ? *origin : now.state;
         m_search.candidates = m_induction.searchTree(s);
-        // Held up with no strong side load: the shaft may be on a chamfer that a firmer push
-        // (the guarded insertion, up to the Fz threshold) rides down; try that first.
-        const int side = std::max({s.magnitude(0), s.magnitude(1), s.magnitude(3), s.magnitude(4)});
-        if (phase == learning::TaskPhase::FineMotion && side < kCorrectFromLevel) {
+        // Held up in fine motion: the shaft may be on a chamfer that a firmer push (the guarded
+        // insertion, up to the Fz threshold) rides down; try that first, whatever the side load
+        // (the oracle's capture: most side-loaded contacts are within the chamfers' reach). Not
+        // when a threshold is already crossed: the push would stop at once.
+        if (phase == learning::TaskPhase::FineMotion && !now.thresholdCrossed) {
             m_search.candidates.push_back(Move(MoveKind::GuardedInsert));
             std::rotate(m_search.candidates.begin(), m_search.candidates.end() - 1,
                         m_search.candidates.end());
@@ -226,20 +276,38 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
     for (const Move &m : m_search.candidates) {
         if (failedIn(m_search.origin, m))
             continue;
+        if (m_pushSpent && m.kind == MoveKind::GuardedInsert && phase == learning::TaskPhase::FineMotion)
+            continue;
         if (m.isRotation()) {
             if (m_exhaustedSigns == 3)
                 continue; // both sides searched to the limit: rotation is not the answer here
             if (auto r = rotationSearch(now, m))
-                return r;
+                return easedFirst(now, *r);
             m_failed[m_search.origin].insert(m.code());
             continue;
         }
-        return m;
+        return easedFirst(now, m);
     }
     // The tree is spent in this state: the spiral search (§5.6).
     if (phase != learning::TaskPhase::Insertion)
         return spiralMove(now);
     return std::nullopt;
+}
+
+Move LearnedStrategy::easedFirst(const Observation &now, const Move &move)
+{
+    if (now.state.phase != learning::TaskPhase::FineMotion || now.state.level(2) > kEaseOffFromFzLevel
+        || !(move.isTranslation() || move.isRotation()))
+        return move;
+    // Pressed hard (a free insertion that stalled on the teeth, say): ease off first, keeping the
+    // contact, so that the move does not drag the shaft across a chamfer into the PCD's lateral
+    // capacity (the spiral and the probes do the same). Each Z increment takes about one Fz
+    // region off (0.4 mm at 14.7 N/mm, 5 N regions). Without it, tst_assemblycontroller's "missed,
+    // +X, +8°" dragged the shaft into the force limit; it costs 1.40 -> 1.46 moves per oracle move
+    // over seeds 1-16.
+    m_afterEase = move;
+    m_easing = true;
+    return Move(MoveKind::RetractZ, std::clamp(-now.state.level(2) - 2, 1, Move::kMaxSteps));
 }
 
 std::optional<Move> LearnedStrategy::spiralMove(const Observation &now)
@@ -286,6 +354,14 @@ std::optional<Move> LearnedStrategy::spiralMove(const Observation &now)
 void LearnedStrategy::moveDone(const Observation &before, const Move &move, const Observation &after,
                                MoveOutcome outcome)
 {
+    if (move.kind == MoveKind::GuardedInsert && phase(after) == learning::TaskPhase::FineMotion)
+        m_pushSpent = true; // did not ride down: no push again before the shaft has moved otherwise
+    else if (move.isTranslation() || move.isRotation())
+        m_pushSpent = false;
+    if (m_easing) {
+        m_easing = false; // not a corrective move: the one it prepares is judged
+        return;
+    }
     if (m_undoing) {
         m_undoing = false; // back where the search started: go on with its tree
         return;
@@ -302,6 +378,17 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
             m_probes = 0;
             m_fineFailures = kFineFailureBudget - 2;
         }
+        return;
+    }
+    if (m_faceStepping) {
+        // Off the face onto the chamfer raises E (lateral forces appear) and is progress all the
+        // same: not undone; the new state decides.
+        m_faceStepping = false;
+        m_search = {};
+        // Still pressed the same way about the same axis: the rim is still under the tip.
+        const int level = after.state.level(m_faceAxis);
+        m_faceContinue
+            = phase(after) == learning::TaskPhase::FineMotion && after.compressed && level * m_faceSign > 0;
         return;
     }
     if (outcome == MoveOutcome::Failed && phase(before) == learning::TaskPhase::FineMotion)
@@ -327,7 +414,7 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         && m_probeRounds < 2
         && std::max({after.state.magnitude(0), after.state.magnitude(1), after.state.magnitude(3),
                      after.state.magnitude(4)})
-            < kCorrectFromLevel) {
+            < kOnTheTeethBelowLevel) {
         // A lateral correction brought the shaft over the hole (or a push found it there), and it
         // is still held up: on the teeth at the wrong phase. Probe the phase again here (once
         // more at most).

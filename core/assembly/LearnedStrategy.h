@@ -14,12 +14,17 @@ namespace sc::core::assembly {
 /**
  * @brief The learning strategy (§6.4–6.7; DESIGN.md "the reading we build").
  *
- * Before the state-by-state learning, three rules of the cell's physics (each tested in
- * tst_assemblycontroller):
- * - insertion below every threshold with little side load is one free insertion (§5.7);
+ * Before the state-by-state learning, these rules of the cell's physics (tested one observation
+ * at a time in tst_learnedstrategy, against the simulated physics in tst_assemblycontroller):
+ * - insertion below every threshold is one free insertion (§5.7), whatever the side load;
+ * - held up in fine motion with no threshold crossed, a push (the free insertion) comes first;
+ * - a contact with a moment and no lateral force is on the hole's face: up to two steps towards
+ *   the hole, the way the moment says, before anything else;
  * - a spline's teeth resting on teeth (no Mz, little side load) are probed at both ends of the
  *   rotation range, then back at the nominal phase; the probes run again once a lateral
  *   correction brings the shaft over the hole;
+ * - pressed hard in fine motion (20 N or more), ease off before a lateral or rotation move; a
+ *   push that did not ride down is not repeated before the shaft has moved otherwise;
  * - after six failed corrective moves in fine motion the spiral search takes over (Fig. 5.9),
  *   easing off to about 10 N before each probe; for a spline a fruitless spiral is searched
  *   again at each end of the rotation range.
@@ -59,6 +64,8 @@ private:
     /// The rotation from @p from to @p to increments (to != from), capped at Move::kMaxSteps.
     static learning::Move turn(int from, int to);
     std::optional<learning::Move> rotationSearch(const Observation &now, const learning::Move &move);
+    /// @p move, or first a retract that eases the contact when fine motion presses hard.
+    learning::Move easedFirst(const Observation &now, const learning::Move &move);
     /// The next move of the spiral search; for a spline, passes again at both ends of the rotation range.
     std::optional<learning::Move> spiralMove(const Observation &now);
 
@@ -81,6 +88,15 @@ private:
     int m_spiralX = 0; ///< where the spiral has taken the shaft from its start, X/Y increments
     int m_spiralY = 0;
     int m_fineFailures = 0; ///< failed corrective moves in fine motion this assembly
+    int m_faceSteps = 0; ///< steps made towards a moment-only contact's side this assembly
+    bool m_faceStepping = false; ///< the move in progress is such a step
+    bool m_faceContinue = false; ///< the last step left the same moment: step on
+    int m_faceAxis = 3; ///< the moment (3: Mx, 4: My) the steps follow
+    int m_faceSign = 0; ///< its sign when the steps began
+    std::optional<learning::Move> m_faceMove; ///< the step
+    std::optional<learning::Move> m_afterEase; ///< the move to make once eased off
+    bool m_easing = false; ///< the move in progress eases off the contact
+    bool m_pushSpent = false; ///< a push in fine motion did not ride down, and nothing has moved since
 
     struct Search
     {

@@ -116,10 +116,19 @@ std::vector<Move> InductionSearch::searchTree(const State &state) const
         rotate = m_profile.corrective.forReading(kMz, signOf(state.level(kMz)));
     }
 
+    // A strong torsion (Mz level 4 or 5) is a tooth flank well into its chamfer: the larger
+    // rotation first (a level-5 torsion took three single steps; over seeds 1-16, 1.97 -> 1.91
+    // moves per oracle move for the spline, with the strategy of that day).
+    const bool largeFirst = std::abs(state.level(kMz)) >= 4;
     const auto branch = [&](const Move &corrective) {
         for (const Move &signed_ : {corrective, corrective.opposite()}) {
-            for (const int size : sizes)
-                pushUnique(out, sized(signed_, size));
+            if (largeFirst && signed_.isRotation()) {
+                for (auto it = sizes.rbegin(); it != sizes.rend(); ++it)
+                    pushUnique(out, sized(signed_, *it));
+            } else {
+                for (const int size : sizes)
+                    pushUnique(out, sized(signed_, size));
+            }
         }
     };
 

@@ -207,19 +207,18 @@ private Q_SLOTS:
         learning::ExperienceBase base;
         assembly::LearnedStrategy strategy(rig.profile, base, 1);
         const auto rec = rig.controller->run(strategy, 0);
-        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        QString trace;
+        for (const auto &m : rec.moves)
+            trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
+                         .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
+                         .arg(static_cast<int>(m.outcome));
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         checkRecords(rec);
         for (const auto &m : rec.moves)
             QVERIFY(std::abs(m.commanded.theta)
                     <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9);
-        if (maxMoves > 0) {
-            QString trace;
-            for (const auto &m : rec.moves)
-                trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
-                             .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
-                             .arg(static_cast<int>(m.outcome));
+        if (maxMoves > 0)
             QVERIFY2(rec.moves.size() <= std::size_t(maxMoves), qPrintable(trace));
-        }
     }
 
     void heldUpAtTheEntryIsNotAJam()

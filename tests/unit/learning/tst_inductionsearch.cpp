@@ -47,7 +47,10 @@ private Q_SLOTS:
         QTest::newRow("My+2 -> -X") << QList<int> {0, 0, 0, 0, 2, 0} << 4 << QStringLiteral("-X");
         QTest::newRow("My-2 -> +X") << QList<int> {0, 0, 0, 0, -2, 0} << 4 << QStringLiteral("+X");
         QTest::newRow("Mz+1 -> -T") << QList<int> {0, 0, 0, 0, 0, 1} << 5 << QStringLiteral("-T");
-        QTest::newRow("Mz-4 -> +T") << QList<int> {0, 0, 0, 0, 0, -4} << 5 << QStringLiteral("+T");
+        QTest::newRow("Mz-3 -> +T") << QList<int> {0, 0, 0, 0, 0, -3} << 5 << QStringLiteral("+T");
+        // A strong torsion: a tooth flank well into its chamfer, the larger rotation first.
+        QTest::newRow("Mz-4 -> +T×2") << QList<int> {0, 0, 0, 0, 0, -4} << 5 << QStringLiteral("+T×2");
+        QTest::newRow("Mz+5 -> -T×2") << QList<int> {0, 0, 0, 0, 0, 5} << 5 << QStringLiteral("-T×2");
         QTest::newRow("Fz-2 (on the teeth) -> rotate +T")
             << QList<int> {0, 0, -2, 0, 0, 0} << 2 << QStringLiteral("+T");
         QTest::newRow("Fz+1 (tension) -> +Z") << QList<int> {0, 0, 1, 0, 0, 0} << 2 << QStringLiteral("+Z");
@@ -89,6 +92,10 @@ private Q_SLOTS:
         QTest::newRow("Mz+2 Fy-1") << QList<int> {0, -1, 0, 0, 0, 2}
                                    << QStringList {"-T", "-T×2", "+T", "+T×2", "+Y", "+Y×2",
                                                    "-Y", "-Y×2", "+X", "+X×2", "-X", "-X×2"};
+        // Mz strong (level 4 or 5): both rotations larger size first; the translations as usual.
+        QTest::newRow("Mz+4 Fy-1") << QList<int> {0, -1, 0, 0, 0, 4}
+                                   << QStringList {"-T×2", "-T",   "+T×2", "+T",   "+Y", "+Y×2",
+                                                   "-Y",   "-Y×2", "+X",   "+X×2", "-X", "-X×2"};
         // My dominant → −X; the rotation branch takes its sign from Mz (−1 → +T); Y last, from Mx (+1 → +Y).
         QTest::newRow("My+3 Mx+1 Mz-1")
             << QList<int> {0, 0, 0, 1, 3, -1} << QStringList {"-X", "-X×2", "+X", "+X×2", "+T", "+T×2",

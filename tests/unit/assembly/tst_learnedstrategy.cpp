@@ -1,0 +1,204 @@
+// The learned strategy's rules of the cell's physics, one observation at a time (no simulator):
+// what it does on a moment-only contact, when pressed hard, after a push that did not ride down,
+// and with a side load before the insertion. tst_assemblycontroller runs the same rules against
+// the simulated physics.
+#include "core/assembly/LearnedStrategy.h"
+#include "core/learning/LevelWeights.h"
+
+#include <QTest>
+
+using namespace sc::core;
+using learning::Move;
+using learning::MoveKind;
+using learning::MoveOutcome;
+using learning::TaskPhase;
+
+namespace {
+
+/// An observation with these levels (Fx … Mz); the wrench is a reading inside each level's region.
+assembly::Observation observe(const learning::TuningProfile &profile, TaskPhase phase,
+                              const QList<int> &levels, bool splined, bool thresholdCrossed = false)
+{
+    assembly::Observation o;
+    o.state.phase = phase;
+    std::size_t i = 0;
+    for (const int l : levels) {
+        o.state.levels[i] = static_cast<std::int8_t>(l);
+        // 5 N per Fz region, 2 N per Fx/Fy region, 0.1 N·m per moment region: near enough for the
+        // strategy, which reads the wrench only to break a tie between Mx and My.
+        const double unit = i == 2 ? 5.0 : i < 3 ? 2.0 : 0.1;
+        o.wrench.v[i] = l * unit;
+        ++i;
+    }
+    o.e = learning::LevelWeights(profile).evaluate(o.state);
+    o.compressed = o.state.level(2) < 0;
+    o.thresholdCrossed = thresholdCrossed;
+    o.splined = splined;
+    return o;
+}
+
+/// An experience base that holds one unrelated example, so that no random start move is drawn.
+learning::ExperienceBase someExperience()
+{
+    learning::ExperienceBase base;
+    learning::State elsewhere;
+    elsewhere.phase = TaskPhase::Insertion;
+    elsewhere.levels = {0, 0, -1, 0, 0, 5};
+    base.addSequence({{elsewhere.key(), Move(MoveKind::GuardedInsert), 1.0}});
+    return base;
+}
+
+} // namespace
+
+/// The rules LearnedStrategy applies before the state-by-state learning.
+class TestLearnedStrategy : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void momentOnlyContactStepsTowardsTheHole_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        QTest::addColumn<bool>("splined");
+        QTest::addColumn<QString>("move");
+        // The profile's corrective moves read on the face: Mx > 0 rests at −Y → +Y, My > 0 at +X → −X.
+        QTest::newRow("Mx+1, spline -> +Y") << QList<int> {0, 0, -2, 1, 0, 0} << true << QStringLiteral("+Y");
+        QTest::newRow("Mx-1, plain -> -Y")
+            << QList<int> {0, 0, -2, -1, 0, 0} << false << QStringLiteral("-Y");
+        QTest::newRow("My+1, spline -> -X") << QList<int> {0, 0, -2, 0, 1, 0} << true << QStringLiteral("-X");
+        QTest::newRow("My-2, plain -> +X")
+            << QList<int> {0, 0, -2, 0, -2, 0} << false << QStringLiteral("+X");
+        QTest::newRow("Mx+1 My-2: the larger -> +X")
+            << QList<int> {0, 0, -2, 1, -2, 0} << true << QStringLiteral("+X");
+        QTest::newRow("Mx-2 My+1: the larger -> -Y")
+            << QList<int> {0, 0, -2, -2, 1, 0} << false << QStringLiteral("-Y");
+    }
+    void momentOnlyContactStepsTowardsTheHole()
+    {
+        QFETCH(QList<int>, levels);
+        QFETCH(bool, splined);
+        QFETCH(QString, move);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto now = observe(profile, TaskPhase::FineMotion, levels, splined);
+        const auto m = strategy.nextMove(now, TaskPhase::FineMotion);
+        QVERIFY(m);
+        QCOMPARE(m->name(), move);
+    }
+
+    void theFaceStepIsKeptAndRepeatedWhileTheMomentStays()
+    {
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto onFace = observe(profile, TaskPhase::FineMotion, {0, 0, -2, 1, 0, 0}, true);
+        const auto first = strategy.nextMove(onFace, TaskPhase::FineMotion);
+        QVERIFY(first);
+        QCOMPARE(first->name(), QStringLiteral("+Y"));
+        // Off the face onto the chamfer: a lateral force appears and E rises (a failure by §6.7),
+        // yet the same moment says the hole is still that way. Not undone: a second step.
+        const auto onChamfer = observe(profile, TaskPhase::FineMotion, {0, 1, -2, 3, 0, 0}, true);
+        QVERIFY(onChamfer.e > onFace.e);
+        strategy.moveDone(onFace, *first, onChamfer, MoveOutcome::Failed);
+        const auto second = strategy.nextMove(onChamfer, TaskPhase::FineMotion);
+        QVERIFY(second);
+        QCOMPARE(second->name(), QStringLiteral("+Y"));
+        // Two steps at most: the next move comes from elsewhere (here the push of a held-up shaft).
+        strategy.moveDone(onChamfer, *second, onChamfer, MoveOutcome::Failed);
+        const auto third = strategy.nextMove(onChamfer, TaskPhase::FineMotion);
+        QVERIFY(third);
+        QCOMPARE(third->kind, MoveKind::GuardedInsert);
+    }
+
+    void aHeldUpShaftIsPushedFirstWhateverTheSideLoad_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        QTest::addColumn<bool>("splined");
+        QTest::newRow("Fx+3 My-2, spline") << QList<int> {3, 0, -2, 0, -2, 0} << true;
+        QTest::newRow("Fy-5 Mx-4, plain") << QList<int> {0, -5, -2, -4, 0, 0} << false;
+        QTest::newRow("Fx+2 Mz+3, spline") << QList<int> {2, 0, -1, 0, 0, 3} << true;
+    }
+    void aHeldUpShaftIsPushedFirstWhateverTheSideLoad()
+    {
+        QFETCH(QList<int>, levels);
+        QFETCH(bool, splined);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto now = observe(profile, TaskPhase::FineMotion, levels, splined);
+        const auto m = strategy.nextMove(now, TaskPhase::FineMotion);
+        QVERIFY(m);
+        QCOMPARE(m->name(), QStringLiteral("free-insert"));
+    }
+
+    void theInsertionGoesOnWhateverTheSideLoad_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        QTest::addColumn<bool>("splined");
+        QTest::newRow("Fx+4 My+3, spline") << QList<int> {4, 0, 0, 0, 3, 0} << true;
+        QTest::newRow("Fy-3 Mx-5, spline") << QList<int> {0, -3, -1, -5, 0, 0} << true;
+        QTest::newRow("Fx-5, plain") << QList<int> {-5, 0, 0, 0, 0, 0} << false;
+    }
+    void theInsertionGoesOnWhateverTheSideLoad()
+    {
+        QFETCH(QList<int>, levels);
+        QFETCH(bool, splined);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto now = observe(profile, TaskPhase::Insertion, levels, splined);
+        const auto m = strategy.nextMove(now, TaskPhase::Insertion);
+        QVERIFY(m);
+        QCOMPARE(m->name(), QStringLiteral("free-insert"));
+    }
+
+    void pressedHardEasesOffBeforeMovingSideways()
+    {
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        // At the Fz threshold with a side load: no push (the threshold is crossed), and no
+        // lateral move dragged across the chamfer at 30 N.
+        const auto pressed = observe(profile, TaskPhase::FineMotion, {5, 0, -5, 0, -3, 0}, false, true);
+        const auto ease = strategy.nextMove(pressed, TaskPhase::FineMotion);
+        QVERIFY(ease);
+        QCOMPARE(ease->name(), QStringLiteral("-Z×3"));
+        const auto eased = observe(profile, TaskPhase::FineMotion, {5, 0, -2, 0, -3, 0}, false);
+        strategy.moveDone(pressed, *ease, eased, MoveOutcome::Succeeded);
+        const auto then = strategy.nextMove(eased, TaskPhase::FineMotion);
+        QVERIFY(then);
+        QCOMPARE(then->name(), QStringLiteral("-X")); // Fx+5 → −X, as chosen for the pressed state
+    }
+
+    void aPushThatDidNotRideDownIsNotRepeatedBeforeTheShaftMoves()
+    {
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto held = observe(profile, TaskPhase::FineMotion, {2, 0, -2, 0, 0, 0}, false);
+        const auto push = strategy.nextMove(held, TaskPhase::FineMotion);
+        QVERIFY(push);
+        QCOMPARE(push->kind, MoveKind::GuardedInsert);
+        // It went a little way down and stopped short of the threshold, still above the hole.
+        const auto pushed = observe(profile, TaskPhase::FineMotion, {2, 0, -3, 0, 0, 0}, false);
+        strategy.moveDone(held, *push, pushed, MoveOutcome::Progressed);
+        for (int i = 0; i < 4; ++i) {
+            const auto m = strategy.nextMove(pushed, TaskPhase::FineMotion);
+            QVERIFY(m);
+            QVERIFY2(m->kind != MoveKind::GuardedInsert, qPrintable(m->name()));
+            if (m->isTranslation() || m->isRotation())
+                return; // moved otherwise: a push may come again
+            strategy.moveDone(pushed, *m, pushed, MoveOutcome::Failed);
+        }
+        QFAIL("no lateral or rotation move after the push");
+    }
+};
+
+QTEST_APPLESS_MAIN(TestLearnedStrategy)
+#include "tst_learnedstrategy.moc"
