@@ -112,46 +112,33 @@ private Q_SLOTS:
         QCOMPARE(third->kind, MoveKind::GuardedInsert);
     }
 
-    void aHeldUpShaftIsPushedFirstWhateverTheSideLoad_data()
+    void theFreeInsertionComesFirstWhateverTheSideLoad_data()
     {
+        QTest::addColumn<int>("phase");
         QTest::addColumn<QList<int>>("levels");
         QTest::addColumn<bool>("splined");
-        QTest::newRow("Fx+3 My-2, spline") << QList<int> {3, 0, -2, 0, -2, 0} << true;
-        QTest::newRow("Fy-5 Mx-4, plain") << QList<int> {0, -5, -2, -4, 0, 0} << false;
-        QTest::newRow("Fx+2 Mz+3, spline") << QList<int> {2, 0, -1, 0, 0, 3} << true;
+        // Held up above the hole: a push may ride the chamfer down.
+        const int fine = static_cast<int>(TaskPhase::FineMotion);
+        QTest::newRow("held up, Fx+3 My-2, spline") << fine << QList<int> {3, 0, -2, 0, -2, 0} << true;
+        QTest::newRow("held up, Fy-5 Mx-4, plain") << fine << QList<int> {0, -5, -2, -4, 0, 0} << false;
+        QTest::newRow("held up, Fx+2 Mz+3, spline") << fine << QList<int> {2, 0, -1, 0, 0, 3} << true;
+        // Entering: the insertion goes on; the chamfers and the PCD take the side load up.
+        const int insertion = static_cast<int>(TaskPhase::Insertion);
+        QTest::newRow("entering, Fx+4 My+3, spline") << insertion << QList<int> {4, 0, 0, 0, 3, 0} << true;
+        QTest::newRow("entering, Fy-3 Mx-5, spline") << insertion << QList<int> {0, -3, -1, -5, 0, 0} << true;
+        QTest::newRow("entering, Fx-5, plain") << insertion << QList<int> {-5, 0, 0, 0, 0, 0} << false;
     }
-    void aHeldUpShaftIsPushedFirstWhateverTheSideLoad()
+    void theFreeInsertionComesFirstWhateverTheSideLoad()
     {
+        QFETCH(int, phase);
         QFETCH(QList<int>, levels);
         QFETCH(bool, splined);
         const learning::TuningProfile profile;
         const auto base = someExperience();
         assembly::LearnedStrategy strategy(profile, base, 1);
         strategy.beginAssembly(0);
-        const auto now = observe(profile, TaskPhase::FineMotion, levels, splined);
-        const auto m = strategy.nextMove(now, TaskPhase::FineMotion);
-        QVERIFY(m);
-        QCOMPARE(m->name(), QStringLiteral("free-insert"));
-    }
-
-    void theInsertionGoesOnWhateverTheSideLoad_data()
-    {
-        QTest::addColumn<QList<int>>("levels");
-        QTest::addColumn<bool>("splined");
-        QTest::newRow("Fx+4 My+3, spline") << QList<int> {4, 0, 0, 0, 3, 0} << true;
-        QTest::newRow("Fy-3 Mx-5, spline") << QList<int> {0, -3, -1, -5, 0, 0} << true;
-        QTest::newRow("Fx-5, plain") << QList<int> {-5, 0, 0, 0, 0, 0} << false;
-    }
-    void theInsertionGoesOnWhateverTheSideLoad()
-    {
-        QFETCH(QList<int>, levels);
-        QFETCH(bool, splined);
-        const learning::TuningProfile profile;
-        const auto base = someExperience();
-        assembly::LearnedStrategy strategy(profile, base, 1);
-        strategy.beginAssembly(0);
-        const auto now = observe(profile, TaskPhase::Insertion, levels, splined);
-        const auto m = strategy.nextMove(now, TaskPhase::Insertion);
+        const auto p = static_cast<TaskPhase>(phase);
+        const auto m = strategy.nextMove(observe(profile, p, levels, splined), p);
         QVERIFY(m);
         QCOMPARE(m->name(), QStringLiteral("free-insert"));
     }
