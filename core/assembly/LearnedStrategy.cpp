@@ -85,6 +85,9 @@ void LearnedStrategy::restarted()
 {
     m_failed.clear();
     m_rotating.reset();
+    m_afterEase.reset(); // chosen for a contact the restart has left
+    m_faceContinue = false;
+    m_pushSpent = false;
 }
 
 bool LearnedStrategy::failedIn(learning::StateKey state, const Move &move) const
@@ -132,7 +135,8 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
     if (m_afterEase) {
         const Move m = *m_afterEase;
         m_afterEase.reset();
-        return m;
+        if (phase == learning::TaskPhase::FineMotion)
+            return m; // else easing off let the shaft in (or out): the move no longer applies
     }
     if (m_rotating) {
         if (auto m = rotationSearch(now, *m_rotating))

@@ -162,6 +162,24 @@ private Q_SLOTS:
         QCOMPARE(then->name(), QStringLiteral("-X")); // Fx+5 → −X, as chosen for the pressed state
     }
 
+    void easingOffThatLetsTheShaftInDropsTheMoveItPrepared()
+    {
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto pressed = observe(profile, TaskPhase::FineMotion, {5, 0, -5, 0, -3, 0}, false, true);
+        const auto ease = strategy.nextMove(pressed, TaskPhase::FineMotion);
+        QVERIFY(ease);
+        QCOMPARE(ease->kind, MoveKind::RetractZ);
+        // Relieved, the shaft slid off the chamfer into the hole: insert, do not move sideways.
+        const auto entered = observe(profile, TaskPhase::Insertion, {1, 0, 0, 0, -1, 0}, false);
+        strategy.moveDone(pressed, *ease, entered, MoveOutcome::Succeeded);
+        const auto then = strategy.nextMove(entered, TaskPhase::Insertion);
+        QVERIFY(then);
+        QCOMPARE(then->name(), QStringLiteral("free-insert"));
+    }
+
     void aPushThatDidNotRideDownIsNotRepeatedBeforeTheShaftMoves()
     {
         const learning::TuningProfile profile;
