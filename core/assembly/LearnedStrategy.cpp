@@ -75,7 +75,6 @@ void LearnedStrategy::beginAssembly(int)
     m_faceSteps = 0;
     m_faceStepping = false;
     m_faceContinue = false;
-    m_faceMove.reset();
     m_afterEase.reset();
     m_easing = false;
     m_pushSpent = false;
@@ -185,7 +184,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         if (phase == learning::TaskPhase::FineMotion && m_faceSteps < kFaceSteps) {
             ++m_faceSteps;
             m_faceStepping = true;
-            return *m_faceMove;
+            return m_profile.corrective.forReading(m_faceAxis, m_faceSign);
         }
     }
     const bool momentOnly = now.state.level(0) == 0 && now.state.level(1) == 0
@@ -203,10 +202,9 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
                 && std::abs(now.wrench.my()) >= std::abs(now.wrench.mx()));
         m_faceAxis = alongX ? 4 : 3;
         m_faceSign = now.state.level(m_faceAxis) > 0 ? 1 : -1;
-        m_faceMove = m_profile.corrective.forReading(m_faceAxis, m_faceSign);
         ++m_faceSteps;
         m_faceStepping = true;
-        return *m_faceMove;
+        return m_profile.corrective.forReading(m_faceAxis, m_faceSign);
     }
     if (now.splined && phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0
         && lateralLevel() < kMissedHoleLevel && m_probes < 2) {

@@ -93,7 +93,6 @@ private:
     bool m_faceContinue = false; ///< the last step left the same moment: step on
     int m_faceAxis = 3; ///< the moment (3: Mx, 4: My) the steps follow
     int m_faceSign = 0; ///< its sign when the steps began
-    std::optional<learning::Move> m_faceMove; ///< the step
     std::optional<learning::Move> m_afterEase; ///< the move to make once eased off
     bool m_easing = false; ///< the move in progress eases off the contact
     bool m_pushSpent = false; ///< a push in fine motion did not ride down, and nothing has moved since

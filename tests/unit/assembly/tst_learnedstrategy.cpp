@@ -143,8 +143,24 @@ private Q_SLOTS:
         QCOMPARE(m->name(), QStringLiteral("free-insert"));
     }
 
+    void pressedHardEasesOffBeforeMovingSideways_data()
+    {
+        QTest::addColumn<int>("phaseAfter");
+        QTest::addColumn<QList<int>>("levelsAfter");
+        QTest::addColumn<QString>("then");
+        // Still above the hole: the lateral move chosen for the pressed state (Fx+5 → −X).
+        QTest::newRow("eased, still held up") << static_cast<int>(TaskPhase::FineMotion)
+                                              << QList<int> {5, 0, -2, 0, -3, 0} << QStringLiteral("-X");
+        // Relieved, the shaft slid off the chamfer into the hole: insert, do not move sideways.
+        QTest::newRow("eased into the hole")
+            << static_cast<int>(TaskPhase::Insertion) << QList<int> {1, 0, 0, 0, -1, 0}
+            << QStringLiteral("free-insert");
+    }
     void pressedHardEasesOffBeforeMovingSideways()
     {
+        QFETCH(int, phaseAfter);
+        QFETCH(QList<int>, levelsAfter);
+        QFETCH(QString, then);
         const learning::TuningProfile profile;
         const auto base = someExperience();
         assembly::LearnedStrategy strategy(profile, base, 1);
@@ -155,29 +171,12 @@ private Q_SLOTS:
         const auto ease = strategy.nextMove(pressed, TaskPhase::FineMotion);
         QVERIFY(ease);
         QCOMPARE(ease->name(), QStringLiteral("-Z×3"));
-        const auto eased = observe(profile, TaskPhase::FineMotion, {5, 0, -2, 0, -3, 0}, false);
+        const auto p = static_cast<TaskPhase>(phaseAfter);
+        const auto eased = observe(profile, p, levelsAfter, false);
         strategy.moveDone(pressed, *ease, eased, MoveOutcome::Succeeded);
-        const auto then = strategy.nextMove(eased, TaskPhase::FineMotion);
-        QVERIFY(then);
-        QCOMPARE(then->name(), QStringLiteral("-X")); // Fx+5 → −X, as chosen for the pressed state
-    }
-
-    void easingOffThatLetsTheShaftInDropsTheMoveItPrepared()
-    {
-        const learning::TuningProfile profile;
-        const auto base = someExperience();
-        assembly::LearnedStrategy strategy(profile, base, 1);
-        strategy.beginAssembly(0);
-        const auto pressed = observe(profile, TaskPhase::FineMotion, {5, 0, -5, 0, -3, 0}, false, true);
-        const auto ease = strategy.nextMove(pressed, TaskPhase::FineMotion);
-        QVERIFY(ease);
-        QCOMPARE(ease->kind, MoveKind::RetractZ);
-        // Relieved, the shaft slid off the chamfer into the hole: insert, do not move sideways.
-        const auto entered = observe(profile, TaskPhase::Insertion, {1, 0, 0, 0, -1, 0}, false);
-        strategy.moveDone(pressed, *ease, entered, MoveOutcome::Succeeded);
-        const auto then = strategy.nextMove(entered, TaskPhase::Insertion);
-        QVERIFY(then);
-        QCOMPARE(then->name(), QStringLiteral("free-insert"));
+        const auto next = strategy.nextMove(eased, p);
+        QVERIFY(next);
+        QCOMPARE(next->name(), then);
     }
 
     void aPushThatDidNotRideDownIsNotRepeatedBeforeTheShaftMoves()
