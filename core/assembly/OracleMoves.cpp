@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace sc::core::assembly {
 
@@ -20,7 +21,7 @@ OracleMoves::Capture OracleMoves::geometricCapture(const sim::PartProfile &part)
     return c;
 }
 
-OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config)
+OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN)
 {
     Capture c = geometricCapture(config.part);
     sim::SimulatedCellConfig ideal = config;
@@ -65,7 +66,62 @@ OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig 
         (enters(mid) ? in : out) = mid;
     }
     c.radiusM = in;
+
+    if (config.part.isSpline())
+        c.angleRad = measurePhaseCapture(cell, geometry, c.angleRad, pushLimitN);
     return c;
+}
+
+double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const AssemblyGeometry &geometry,
+                                        double geometricAngleRad, double pushLimitN)
+{
+    // A push straight down at the hole's axis, from the approach height in the insertion's
+    // guarded steps, stopped where the controller's guards stop it: at the compressive Fz
+    // threshold (less a margin of ten times the sensor's noise, so that the count stays a lower
+    // bound for a push that noise lets go a little further), or when the PCD dislocates. The
+    // tooth chamfers turn the shaft only as far as the PCD's torsion spring gives under the
+    // push, so the phase error a push meshes is narrower than the chamfers (3.2° against 4.7°
+    // for the default spline and PCD). Widest of five step phases and of both signs.
+    constexpr double kNoiseMarginN = 1.0;
+    constexpr double kPushDepthM = 4e-3; // past the entry and tooth chamfers: a meshed shaft runs on
+    constexpr int kPhases = 5;
+    const double stepM = std::max(geometry.insertGuardStepM, 1e-5);
+    const sim::RobotProfile &robot = cell.config().robot;
+    const auto meshesFrom = [&](double phase, double startDepthM) {
+        sim::PartErrors e;
+        e.phase = phase;
+        cell.setPartErrors(e);
+        cell.resetPcd();
+        for (double depth = startDepthM; depth < kPushDepthM + 0.5 * stepM; depth += stepM) {
+            if (!cell.moveTo({robot.holeX, robot.holeY, -std::min(depth, kPushDepthM), 0.0}))
+                return false;
+            if (cell.dislocated() || cell.solution().wrench.fz() <= pushLimitN - kNoiseMarginN)
+                return false;
+        }
+        return cell.solution().meshed;
+    };
+    const auto meshes = [&](double phase) {
+        for (int k = 0; k < kPhases; ++k)
+            if (meshesFrom(phase, -geometry.approachHeightM - stepM * k / kPhases))
+                return true;
+        return false;
+    };
+    double widest = 0.0;
+    for (const double sign : {1.0, -1.0}) {
+        // Bisection to 0.001° between a phase error that meshes (none) and the chamfers' angle
+        // and a half, which cannot; any other shape keeps the geometric angle.
+        double in = 0.0;
+        double out = 1.5 * geometricAngleRad;
+        if (!meshes(sign * in) || meshes(sign * out))
+            return geometricAngleRad;
+        while (out - in > 1e-3 * std::numbers::pi / 180.0) {
+            const double mid = 0.5 * (in + out);
+            (meshes(sign * mid) ? in : out) = mid;
+        }
+        widest = std::max(widest, in);
+    }
+    cell.setPartErrors(sim::PartErrors {});
+    return widest;
 }
 
 OracleMoves::Breakdown OracleMoves::count(const sim::SimulatedCell &cell,

@@ -11,6 +11,8 @@ struct SimulatedCellConfig;
 
 namespace sc::core::assembly {
 
+struct AssemblyGeometry;
+
 /**
  * @brief The least number of robot commands a part's true initial errors require (issue 5's
  * `oracle_moves`): the physical limit a controller that knew the errors could reach.
@@ -25,10 +27,11 @@ namespace sc::core::assembly {
  * It is wider than the geometric one (Eq. 5.2's W = the sum of the chamfer widths plus half the
  * clearance) because the PCD tilts under the entry-chamfer load and carries the tip further in;
  * counting with W let plain shafts succeed in fewer moves than the "limit". The phase capture
- * angle stays the geometric one (the tooth-chamfer width over the mean tooth radius): whether
- * a phase error inside it meshes depends on how hard the insertion pushes against the PCD's
- * torsion spring, and the guarded insertion pushes to the Fz threshold, so the geometric angle
- * is the generous (lower-bound) reading.
+ * angle is measured too: the largest phase error that a push straight down meshes before it
+ * reaches the compressive Fz threshold. It is narrower than the geometric one (the tooth
+ * chamfers over the mean tooth radius, 4.7° for the default spline) because the chamfers turn
+ * the shaft only as far as the PCD's torsion spring gives under the push (3.2°): counting with
+ * the geometric angle credited a push alone with phase errors that need a rotation.
  *
  * The shaft's offset from the hole is the part's error less the robot's constant accuracy
  * offset (the tool is really where the robot puts it, Table XII), and the capture regions are
@@ -64,10 +67,11 @@ public:
         double angleRad = 0.0; ///< spline phase error (infinite for a plain shaft)
     };
 
-    /// @brief The capture regions of @p config's parts and PCD: the radius measured by the
-    /// approach's guarded descents of an ideal robot (no errors, no noise) to 2 mm below the top
-    /// face, bisected to 1 µm; the geometric phase angle.
-    static Capture measureCapture(const sim::SimulatedCellConfig &config);
+    /// @brief The capture regions of @p config's parts and PCD, measured with an ideal robot (no
+    /// errors, no noise): the radius by the approach's guarded descents to 2 mm below the top
+    /// face, bisected to 1 µm; the phase angle by pushes at the hole's axis that stop at
+    /// @p pushLimitN (the profile's compressive Fz threshold, N, negative), bisected to 0.001°.
+    static Capture measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN);
     /// @brief The geometric capture regions (the chamfers alone), a lower bound of the measured ones.
     static Capture geometricCapture(const sim::PartProfile &part);
 
@@ -77,6 +81,10 @@ public:
     /// @brief The count for the parts in @p cell, with its robot's errors.
     static Breakdown count(const sim::SimulatedCell &cell, const learning::TuningProfile &profile,
                            const Capture &capture);
+
+private:
+    static double measurePhaseCapture(sim::SimulatedCell &cell, const AssemblyGeometry &geometry,
+                                      double geometricAngleRad, double pushLimitN);
 };
 
 } // namespace sc::core::assembly

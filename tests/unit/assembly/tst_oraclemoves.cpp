@@ -1,6 +1,8 @@
 // The oracle of issue 5: capture regions measured on the simulated physics (a descent just
-// inside enters while one just outside lands on the face; wider than the chamfers), and the
-// count from a part's errors, the robot's offset and its repeatability.
+// inside enters while one just outside lands on the face, wider than the chamfers; a push just
+// inside the phase angle meshes while one just outside stops at the Fz threshold, narrower than
+// the tooth chamfers), and the count from a part's errors, the robot's offset and its
+// repeatability.
 #include "core/assembly/OracleMoves.h"
 #include "core/sim/SimulatedCell.h"
 
@@ -53,6 +55,39 @@ bool enters(const sim::SimulatedCellConfig &config, double x)
     return false;
 }
 
+/// Whether the ideal robot's push straight down at the hole's axis (0.2 mm steps from 5 mm above
+/// the face to 4 mm below it, at any of five step phases) meshes a phase error of @p phase
+/// before the reading passes 31 N of compression (the −30 N threshold and a 1 N margin).
+bool pushMeshes(const sim::SimulatedCellConfig &config, double phase)
+{
+    sim::SimulatedCellConfig ideal = config;
+    ideal.robot.errorsEnabled = false;
+    ideal.sensorNoise = false;
+    auto created = sim::SimulatedCell::create(ideal);
+    if (!created)
+        return false;
+    sim::SimulatedCell &cell = **created;
+    sim::PartErrors e;
+    e.phase = phase;
+    cell.setPartErrors(e);
+    const double hx = cell.config().robot.holeX;
+    const double hy = cell.config().robot.holeY;
+    for (int stepPhase = 0; stepPhase < 5; ++stepPhase) {
+        cell.resetPcd();
+        bool pushed = true;
+        for (int k = 0; pushed; ++k) {
+            const double depth = std::min(-5 * kMm - 0.04 * kMm * stepPhase + 0.2 * kMm * k, 4 * kMm);
+            pushed = cell.moveTo({hx, hy, -depth, 0.0}).hasValue() && !cell.dislocated()
+                && cell.solution().wrench.fz() > -31.0;
+            if (depth >= 4 * kMm)
+                break;
+        }
+        if (pushed && cell.solution().meshed)
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 class TstOracleMoves : public QObject
@@ -71,15 +106,29 @@ private Q_SLOTS:
         QFETCH(QString, part);
         const auto config = configFor(part);
         const auto geometric = OracleMoves::geometricCapture(config.part);
-        const auto measured = OracleMoves::measureCapture(config);
-        qInfo("%s: capture radius %.4f mm (chamfers %.4f mm)", qPrintable(part), measured.radiusM / kMm,
-              geometric.radiusM / kMm);
+        const auto measured = OracleMoves::measureCapture(config, -30.0);
+        qInfo("%s: capture radius %.4f mm (chamfers %.4f mm), angle %.3f° (chamfers %.3f°)", qPrintable(part),
+              measured.radiusM / kMm, geometric.radiusM / kMm, measured.angleRad / kDeg,
+              geometric.angleRad / kDeg);
         // The PCD tilts under the chamfer load and carries the tip further in than the chamfers reach.
         QVERIFY(measured.radiusM > geometric.radiusM);
         QVERIFY(measured.radiusM < geometric.radiusM + 0.5 * kMm);
         QVERIFY(enters(config, measured.radiusM - 2e-6));
         QVERIFY(!enters(config, measured.radiusM + 5e-6));
-        QCOMPARE(measured.angleRad, geometric.angleRad);
+        if (!config.part.isSpline()) {
+            QVERIFY(std::isinf(measured.angleRad));
+            return;
+        }
+        // The PCD's torsion spring lets the tooth chamfers turn the shaft only part of their width
+        // before the push reaches the threshold; both signs, from either side of the edge.
+        QVERIFY(measured.angleRad < geometric.angleRad);
+        QVERIFY(measured.angleRad > 0.5 * geometric.angleRad);
+        for (const double sign : {1.0, -1.0}) {
+            QVERIFY(pushMeshes(config, sign * (measured.angleRad - 0.01 * kDeg)));
+            QVERIFY(!pushMeshes(config, sign * (measured.angleRad + 0.01 * kDeg)));
+        }
+        // A lower compressive threshold stops the push earlier: less of the chamfers is used.
+        QVERIFY(OracleMoves::measureCapture(config, -15.0).angleRad < measured.angleRad);
     }
 
     void count_data()
