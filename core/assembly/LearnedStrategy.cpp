@@ -301,6 +301,18 @@ Move LearnedStrategy::easedFirst(const Observation &now, const Move &move)
     if (now.state.phase != learning::TaskPhase::FineMotion || now.state.level(2) > kEaseOffFromFzLevel
         || !(move.isTranslation() || move.isRotation()))
         return move;
+    const int largestSize = m_profile.searchSizes.empty()
+        ? 1
+        : *std::max_element(m_profile.searchSizes.begin(), m_profile.searchSizes.end());
+    if (move.isRotation() && move.steps <= largestSize && now.state.level(5) != 0
+        && move.kind == m_profile.corrective.forReading(5, now.state.level(5)).kind) {
+        // Pressed on a tooth chamfer that wound the PCD's torsion spring (a push that stopped at
+        // the threshold beyond the push capture): turning the way Mz says, by no more than a search
+        // step, unwinds the spring and drags nothing sideways, and the teeth slide into mesh with
+        // the load still on (a longer turn could carry them onto the other flank). Over seeds
+        // 1-16 it saves the ease-off's move: 1.39 -> 1.30 moves per oracle move (spline).
+        return move;
+    }
     // Pressed hard (a free insertion that stalled on the teeth, say): ease off first, keeping the
     // contact, so that the move does not drag the shaft across a chamfer into the PCD's lateral
     // capacity (the spiral and the probes do the same). Each Z increment takes about one Fz

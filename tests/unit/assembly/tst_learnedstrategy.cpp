@@ -1,7 +1,7 @@
 // The learned strategy's rules of the cell's physics, one observation at a time (no simulator):
-// what it does on a moment-only contact, when pressed hard, after a push that did not ride down,
-// and with a side load before the insertion. tst_assemblycontroller runs the same rules against
-// the simulated physics.
+// what it does on a moment-only contact, when pressed hard, after a push that did not ride down
+// or that wound the PCD's torsion spring, and with a side load before the insertion. tst_assemblycontroller
+// runs the same rules against the simulated physics.
 #include "core/assembly/LearnedStrategy.h"
 #include "core/learning/LevelWeights.h"
 
@@ -177,6 +177,57 @@ private Q_SLOTS:
         const auto next = strategy.nextMove(eased, p);
         QVERIFY(next);
         QCOMPARE(next->name(), then);
+    }
+
+    void aPushThatWoundTheTorsionSpringTurnsBackWithoutEasingOff_data()
+    {
+        QTest::addColumn<QList<int>>("stalled");
+        QTest::addColumn<int>("turn");
+        // The tooth chamfers wound the PCD's torsion spring until the push stopped at the Fz
+        // threshold: turning the way Mz says unwinds it and lets the teeth slide into mesh, so
+        // there is nothing to ease off first.
+        QTest::newRow("Mz-5 -> +θ") << QList<int> {0, 0, -5, 0, 0, -5}
+                                    << static_cast<int>(MoveKind::PlusTheta);
+        QTest::newRow("Mz+5 -> -θ") << QList<int> {0, 0, -5, 0, 0, 5}
+                                    << static_cast<int>(MoveKind::MinusTheta);
+        QTest::newRow("Mz+4, side load -> -θ")
+            << QList<int> {1, 0, -5, 0, -1, 4} << static_cast<int>(MoveKind::MinusTheta);
+    }
+    void aPushThatWoundTheTorsionSpringTurnsBackWithoutEasingOff()
+    {
+        QFETCH(QList<int>, stalled);
+        QFETCH(int, turn);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        QList<int> before = stalled;
+        before[2] = -2;
+        before[5] = stalled[5] > 0 ? 2 : -2;
+        const auto held = observe(profile, TaskPhase::FineMotion, before, true);
+        const auto push = strategy.nextMove(held, TaskPhase::FineMotion);
+        QVERIFY(push);
+        QCOMPARE(push->kind, MoveKind::GuardedInsert);
+        const auto wound = observe(profile, TaskPhase::FineMotion, stalled, true, true);
+        strategy.moveDone(held, *push, wound, MoveOutcome::Stalled);
+        const auto next = strategy.nextMove(wound, TaskPhase::FineMotion);
+        QVERIFY(next);
+        QVERIFY2(static_cast<int>(next->kind) == turn, qPrintable(next->name()));
+    }
+
+    void aLongTurnWhilePressedEasesOffFirst()
+    {
+        // Experience says turn 8° here: further than a search step, so the teeth could be carried
+        // past the mesh onto the other flank at 25 N; the load comes off first.
+        const learning::TuningProfile profile;
+        const auto wound = observe(profile, TaskPhase::FineMotion, {0, 0, -5, 0, 0, -5}, true, true);
+        learning::ExperienceBase base;
+        base.addSequence({{wound.state.key(), Move(MoveKind::PlusTheta, 8), 3.0}});
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto next = strategy.nextMove(wound, TaskPhase::FineMotion);
+        QVERIFY(next);
+        QVERIFY2(next->kind == MoveKind::RetractZ, qPrintable(next->name()));
     }
 
     void aPushThatDidNotRideDownIsNotRepeatedBeforeTheShaftMoves()
