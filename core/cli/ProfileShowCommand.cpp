@@ -12,8 +12,9 @@ namespace sc::core::cli {
 
 void ProfileShowCommand::configure(QCommandLineParser &parser) const
 {
-    parser.addPositionalArgument(QStringLiteral("NAME"),
-                                 QStringLiteral("Stored profile (NAME or NAME@VERSION)."));
+    parser.addPositionalArgument(
+        QStringLiteral("NAME"),
+        QStringLiteral("Stored profile (NAME or NAME@VERSION), or the built-in thesis-default."));
     parser.addOption({QStringLiteral("version"), QStringLiteral("Version to show (default: the latest)."),
                       QStringLiteral("V")});
     DatabaseOption::add(parser);
@@ -43,7 +44,7 @@ int ProfileShowCommand::run(const QCommandLineParser &parser, const QStringList 
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);
-    auto stored = store.get(name->first, version);
+    auto stored = store.getOrBuiltIn(name->first, version);
     if (!stored) {
         out.error(stored.error());
         return kExitFailure;
@@ -52,11 +53,17 @@ int ProfileShowCommand::run(const QCommandLineParser &parser, const QStringList 
     if (out.json()) {
         out.document({{QStringLiteral("info"), stored->info.toJson()}, {QStringLiteral("profile"), profile}});
     } else {
-        out.text(QStringLiteral("# %1 version %2%3, saved %4 by %5")
-                     .arg(stored->info.name)
-                     .arg(stored->info.version)
-                     .arg(stored->info.active ? QStringLiteral(" (active)") : QString())
-                     .arg(stored->info.createdAt.toString(Qt::ISODate), stored->info.createdBy));
+        if (stored->info.builtIn)
+            out.text(QStringLiteral("# %1 version %2%3, built in (the thesis' settings; never stored)")
+                         .arg(stored->info.name)
+                         .arg(stored->info.version)
+                         .arg(stored->info.active ? QStringLiteral(" (active)") : QString()));
+        else
+            out.text(QStringLiteral("# %1 version %2%3, saved %4 by %5")
+                         .arg(stored->info.name)
+                         .arg(stored->info.version)
+                         .arg(stored->info.active ? QStringLiteral(" (active)") : QString())
+                         .arg(stored->info.createdAt.toString(Qt::ISODate), stored->info.createdBy));
         out.text(QString::fromUtf8(QJsonDocument(profile).toJson(QJsonDocument::Indented)).trimmed());
     }
     return kExitOk;

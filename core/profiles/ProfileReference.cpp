@@ -40,7 +40,7 @@ Expected<learning::TuningProfile> ProfileReference::resolve(const QString &spec,
         return makeError(
             QStringLiteral("'%1' is neither a profile file nor, without a database, a stored profile")
                 .arg(spec));
-    auto stored = store->get(name->first, name->second);
+    auto stored = store->getOrBuiltIn(name->first, name->second);
     if (!stored)
         return stored.error();
     return stored->profile;

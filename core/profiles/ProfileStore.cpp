@@ -260,13 +260,38 @@ Expected<StoredProfile> ProfileStore::active() const
                          m_db.path());
     if (q.next())
         return profileFrom(q, m_db.path());
-    StoredProfile builtIn;
-    builtIn.info.name = builtIn.profile.name;
-    builtIn.info.version = builtIn.profile.version;
-    builtIn.info.description = builtIn.profile.description;
-    builtIn.info.active = true;
-    builtIn.info.builtIn = true;
-    return builtIn;
+    StoredProfile p = builtIn();
+    p.info.active = true;
+    return p;
+}
+
+Expected<StoredProfile> ProfileStore::getOrBuiltIn(const QString &name, std::optional<int> version) const
+{
+    auto stored = get(name, version);
+    if (stored)
+        return stored;
+    StoredProfile p = builtIn();
+    if (name != p.info.name || (version && *version != p.info.version))
+        return stored;
+    // Only when nothing at all is stored under the name: a stored "thesis-default" hides it.
+    auto any = get(name);
+    if (any)
+        return stored;
+    auto current = active();
+    if (!current)
+        return current.error();
+    p.info.active = current->info.builtIn;
+    return p;
+}
+
+StoredProfile ProfileStore::builtIn()
+{
+    StoredProfile p;
+    p.info.name = p.profile.name;
+    p.info.version = p.profile.version;
+    p.info.description = p.profile.description;
+    p.info.builtIn = true;
+    return p;
 }
 
 } // namespace sc::core::profiles

@@ -75,8 +75,16 @@ public:
     /// Refused while a batch holds a live BatchLock on this cell.
     calibration::Expected<StoredProfileInfo> activate(const QString &name, std::optional<int> version,
                                                       const access::Session &by);
+    /// @brief As get(), and the built-in thesis default (info.builtIn) when @p name is its name,
+    /// @p version is none or its version, and nothing is stored under that name: so that it can
+    /// be shown, diffed and used as a base like a stored profile (it is never activated: it is
+    /// what runs when nothing is).
+    calibration::Expected<StoredProfile> getOrBuiltIn(const QString &name,
+                                                      std::optional<int> version = {}) const;
     /// @brief The active profile; the built-in thesis default (info.builtIn) when none is active.
     calibration::Expected<StoredProfile> active() const;
+    /// @brief The built-in thesis default, as active() and getOrBuiltIn() return it.
+    static StoredProfile builtIn();
 
     /// @brief The fields that differ from @p before to @p after (ProfileDiff), by JSON path.
     static std::vector<FieldChange> diff(const learning::TuningProfile &before,

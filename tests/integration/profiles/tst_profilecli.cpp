@@ -123,6 +123,41 @@ private Q_SLOTS:
         QCOMPARE(cli({QStringLiteral("profile"), QStringLiteral("validate")}).exitCode, 2);
     }
 
+    void theBuiltInDefaultCanBeShownAndDiffed()
+    {
+        // A fresh database: nothing stored, the thesis' settings run. An engineer starts a
+        // candidate from them, so they can be shown and diffed by name like a stored profile.
+        const QString db = m_dir.filePath(QStringLiteral("builtin.db"));
+        const auto on = [&](QStringList args) {
+            args << QStringLiteral("--db") << db << QStringLiteral("--json");
+            return cli(args);
+        };
+        Run r = on({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("thesis-default")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject info = r.json().value(QStringLiteral("info")).toObject();
+        QCOMPARE(info.value(QStringLiteral("built_in")).toBool(), true);
+        QCOMPARE(info.value(QStringLiteral("active")).toBool(), true);
+        QCOMPARE(r.json().value(QStringLiteral("profile")).toObject(),
+                 learning::TuningProfileJson::toJson(learning::TuningProfile {}));
+        r = cli({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("thesis-default"),
+                 QStringLiteral("--db"), db});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("built in"));
+        // Only its own version exists.
+        r = on({QStringLiteral("profile"), QStringLiteral("show"), QStringLiteral("thesis-default@2")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("no profile 'thesis-default' version 2"));
+        // The candidate differs from it in one edge and its name.
+        r = on({QStringLiteral("profile"), QStringLiteral("diff"), QStringLiteral("thesis-default"),
+                m_candidate});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QStringList fields;
+        for (const auto &c : r.json().value(QStringLiteral("changes")).toArray())
+            fields << c.toObject().value(QStringLiteral("field")).toString();
+        QVERIFY2(fields.contains(QStringLiteral("name")), qPrintable(fields.join(u',')));
+        QVERIFY2(fields.contains(QStringLiteral("edges.Fz.negative[0]")), qPrintable(fields.join(u',')));
+    }
+
     void saveListShowDiffActivate()
     {
         Run r = cli(withDb({QStringLiteral("profile"), QStringLiteral("list")}));

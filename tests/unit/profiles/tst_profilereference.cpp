@@ -81,6 +81,29 @@ private Q_SLOTS:
         QVERIFY(!ProfileReference::resolve(QStringLiteral("stored"), nullptr));
     }
 
+    void theBuiltInDefaultResolvesUntilOneIsStored()
+    {
+        QTemporaryDir dir;
+        auto db = storage::Database::open(dir.filePath(QStringLiteral("builtin.db")));
+        QVERIFY(db);
+        ProfileStore store(**db);
+        const QString name = TuningProfile {}.name;
+        auto builtIn = ProfileReference::resolve(name, &store);
+        QVERIFY2(builtIn, qPrintable(builtIn ? QString() : builtIn.error().toString()));
+        QCOMPARE(builtIn->fz.lower, TuningProfile {}.fz.lower);
+        QVERIFY(ProfileReference::resolve(name + QStringLiteral("@1"), &store));
+        QVERIFY(!ProfileReference::resolve(name + QStringLiteral("@2"), &store));
+        QVERIFY(!ProfileReference::resolve(QStringLiteral("other"), &store));
+        // A stored profile of the same name is what the name means from then on.
+        TuningProfile p;
+        p.fz.lower = -20.0;
+        QVERIFY(store.save(p, access::Session::accessControlDisabled()));
+        auto stored = store.getOrBuiltIn(name);
+        QVERIFY(stored);
+        QVERIFY(!stored->info.builtIn);
+        QCOMPARE(stored->profile.fz.lower, -20.0);
+    }
+
     void whatIfComparesOnTheSameParts()
     {
         TuningProfile candidate;
