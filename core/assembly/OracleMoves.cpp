@@ -106,14 +106,27 @@ double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const Assembly
                 return true;
         return false;
     };
+    const double halfPitch = 0.5 * cell.config().part.splinePitchRad();
     double widest = 0.0;
     for (const double sign : {1.0, -1.0}) {
-        // Bisection to 0.001° between a phase error that meshes (none) and the chamfers' angle
-        // and a half, which cannot; any other shape keeps the geometric angle.
+        // Bisection to 0.001° between a phase error that meshes (none) and one that does not,
+        // looked for from the chamfers' angle and a half outwards: a softer torsion spring than
+        // the chamfers assume must widen the count's region, never narrow it. A push that does not
+        // mesh at the nominal phase keeps the geometric angle.
         double in = 0.0;
-        double out = 1.5 * geometricAngleRad;
-        if (!meshes(sign * in) || meshes(sign * out))
+        if (!meshes(0.0)) {
+            cell.setPartErrors(sim::PartErrors {});
             return geometricAngleRad;
+        }
+        double out = std::min(1.5 * geometricAngleRad, halfPitch);
+        while (meshes(sign * out)) {
+            if (out >= halfPitch) {
+                cell.setPartErrors(sim::PartErrors {});
+                return halfPitch; // every phase meshes
+            }
+            in = out;
+            out = std::min(1.5 * out, halfPitch);
+        }
         while (out - in > 1e-3 * std::numbers::pi / 180.0) {
             const double mid = 0.5 * (in + out);
             (meshes(sign * mid) ? in : out) = mid;

@@ -129,6 +129,15 @@ private Q_SLOTS:
         }
         // A lower compressive threshold stops the push earlier: less of the chamfers is used.
         QVERIFY(OracleMoves::measureCapture(config, -15.0).angleRad < measured.angleRad);
+        // A softer torsion spring lets the chamfers turn the shaft further, up to their whole
+        // width: the region widens with it.
+        sim::SimulatedCellConfig soft = config;
+        soft.pcd.torsionStiffnessNmPerRad /= 4.0;
+        const double softAngle = OracleMoves::measureCapture(soft, -30.0).angleRad;
+        qInfo("a quarter of the torsion stiffness: %.3f°", softAngle / kDeg);
+        QVERIFY(softAngle > measured.angleRad);
+        QVERIFY(pushMeshes(soft, softAngle - 0.01 * kDeg));
+        QVERIFY(!pushMeshes(soft, softAngle + 0.01 * kDeg));
     }
 
     void count_data()
