@@ -80,7 +80,7 @@ double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const Assembly
     // threshold (less a margin of ten times the sensor's noise, so that the count stays a lower
     // bound for a push that noise lets go a little further), or when the PCD dislocates. The
     // tooth chamfers turn the shaft only as far as the PCD's torsion spring gives under the
-    // push, so the phase error a push meshes is narrower than the chamfers (3.2° against 4.7°
+    // push, so the phase error a push meshes is narrower than the chamfers (3.53° against 4.60°
     // for the default spline and PCD). Widest of five step phases and of both signs.
     constexpr double kNoiseMarginN = 1.0;
     constexpr double kPushDepthM = 4e-3; // past the entry and tooth chamfers: a meshed shaft runs on
@@ -107,17 +107,16 @@ double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const Assembly
         return false;
     };
     const double halfPitch = 0.5 * cell.config().part.splinePitchRad();
+    if (!meshes(0.0)) { // not even at the nominal phase: some other shape, keep the chamfers' angle
+        cell.setPartErrors(sim::PartErrors {});
+        return geometricAngleRad;
+    }
     double widest = 0.0;
     for (const double sign : {1.0, -1.0}) {
         // Bisection to 0.001° between a phase error that meshes (none) and one that does not,
         // looked for from the chamfers' angle and a half outwards: a softer torsion spring than
-        // the chamfers assume must widen the count's region, never narrow it. A push that does not
-        // mesh at the nominal phase keeps the geometric angle.
+        // the chamfers assume must widen the count's region, never narrow it.
         double in = 0.0;
-        if (!meshes(0.0)) {
-            cell.setPartErrors(sim::PartErrors {});
-            return geometricAngleRad;
-        }
         double out = std::min(1.5 * geometricAngleRad, halfPitch);
         while (meshes(sign * out)) {
             if (out >= halfPitch) {
