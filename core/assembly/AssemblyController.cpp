@@ -107,6 +107,18 @@ bool AssemblyController::atBottom(const Observation &o) const
         || (m_slope >= t.bottomSlope && o.wrench.fz() <= -t.pointContactForce);
 }
 
+bool AssemblyController::wentDown(const Observation &before, const Observation &after) const
+{
+    // A move at one height that takes compression off the PCD's axial spring lets the tip down by
+    // ΔFz / k_axial: the teeth bit or a chamfer took the shaft, progress along the assembly path
+    // even when the loads of the new contact raise E. Half a Z increment of travel (2.9 N for the
+    // default PCD) is fifteen times the sensor's noise: a move that changes nothing never counts.
+    const double descentM = (after.wrench.fz() - before.wrench.fz()) / m_geometry.pcdAxialStiffness
+        - (after.depthM - before.depthM);
+    return before.compressed && std::abs(after.depthM - before.depthM) < 1e-9
+        && descentM >= 0.5 * m_profile.increments.z;
+}
+
 void AssemblyController::setPhase(TaskPhase phase)
 {
     if (phase == m_phase)
@@ -438,6 +450,8 @@ learning::AssemblyRecord AssemblyController::runPhases(AssemblyStrategy &strateg
                                                                                : MoveOutcome::Failed;
             else if (m_phase == TaskPhase::FineMotion && !after->compressed && !after->thresholdCrossed)
                 r.outcome = MoveOutcome::Succeeded; // the shaft is no longer held up: it found the hole
+            else if (m_phase == TaskPhase::FineMotion && wentDown(now, *after))
+                r.outcome = MoveOutcome::Succeeded; // the teeth or a chamfer let the shaft further in
             else
                 r.outcome = learning::LevelWeights::succeeded(now.e, after->e) ? MoveOutcome::Succeeded
                                                                                : MoveOutcome::Failed;

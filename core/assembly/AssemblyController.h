@@ -84,6 +84,7 @@ private:
     bool thresholdCrossed(const calibration::Wrench &w) const;
     bool beyondCapacity(const calibration::Wrench &w) const;
     bool atBottom(const Observation &o) const;
+    bool wentDown(const Observation &before, const Observation &after) const;
     void setPhase(learning::TaskPhase phase);
     void record(learning::MoveRecord r);
     calibration::Expected<Observation> execute(const learning::Move &move, const Observation &before,

@@ -15,7 +15,10 @@ namespace sc::core::learning {
 
 /// What one move achieved, as the controller judged it.
 enum class MoveOutcome : std::uint8_t {
-    Succeeded = 0, ///< a corrective or search move with E(after) < E(before) (§6.7)
+    /// A corrective or search move with E(after) < E(before) (§6.7), or a fine-motion move
+    /// that let the shaft further in whatever E did: no longer held up, or down by half a Z
+    /// increment at the same height (the teeth bit; the new contact's side load raised E).
+    Succeeded = 0,
     Failed = 1, ///< a corrective or search move that did not lower E
     Progressed = 2, ///< a task move (approach, insertion step) that advanced without crossing a threshold
     Stalled = 3, ///< a task move that crossed a threshold or did not advance

@@ -4,6 +4,7 @@
 #include "core/assembly/FixedStrategy.h"
 #include "core/assembly/LearnedStrategy.h"
 #include "core/device/CancelToken.h"
+#include "core/learning/ExampleSequence.h"
 #include "core/learning/ExperienceBase.h"
 #include "core/sim/SimulatedRobotLink.h"
 #include "core/sim/SimulatedSensorLink.h"
@@ -219,6 +220,52 @@ private Q_SLOTS:
                     <= rig.profile.rotation.limit + 2 * rig.profile.increments.theta + 1e-9);
         if (maxMoves > 0)
             QVERIFY2(rec.moves.size() <= std::size_t(maxMoves), qPrintable(trace));
+    }
+
+    void aTurnThatLetsTheTeethBiteCarriedTheTask_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("phaseDeg");
+        QTest::addColumn<bool>("bites"); // the first turn lets the shaft down
+        // Off centre inside the lateral capture, teeth on teeth: the first probe meshes, the tip
+        // drops off the tooth tops (Fz eases) and the offset loads the hole wall (E rises).
+        QTest::newRow("+X, +7°") << 0.9 << 7.0 << true;
+        QTest::newRow("-X, +6°") << -0.9 << 6.0 << true;
+        // Centred, teeth on teeth, the first probe the wrong way: nothing changes.
+        QTest::newRow("centred, -8°, wrong way first") << 0.0 << -8.0 << false;
+    }
+    void aTurnThatLetsTheTeethBiteCarriedTheTask()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, phaseDeg);
+        QFETCH(bool, bites);
+        Rig rig(errors(dxMm, 0, phaseDeg), true);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason));
+        const auto turn = std::find_if(rec.moves.begin(), rec.moves.end(),
+                                       [](const learning::MoveRecord &m) { return m.move.isRotation(); });
+        QVERIFY(turn != rec.moves.end());
+        const QString what = QStringLiteral("%1 %2 E%3 -> %4 E%5 (%6)")
+                                 .arg(turn->move.name(), turn->stateBefore.toString())
+                                 .arg(turn->eBefore)
+                                 .arg(turn->state.toString())
+                                 .arg(turn->e)
+                                 .arg(learning::moveOutcomeName(turn->outcome));
+        if (!bites) {
+            QVERIFY2(turn->outcome == MoveOutcome::Failed, qPrintable(what));
+            return;
+        }
+        // By E alone (§6.7) it failed; it let the shaft in all the same: it carried the task, and
+        // the example the assembly leaves keeps it.
+        QVERIFY2(turn->e > turn->eBefore, qPrintable(what));
+        QVERIFY2(turn->state.magnitude(2) < turn->stateBefore.magnitude(2) && turn->state.level(2) < 0,
+                 qPrintable(what));
+        QVERIFY2(turn->outcome == MoveOutcome::Succeeded, qPrintable(what));
+        const auto example = learning::ExampleSequence::extract(rec.moves);
+        QVERIFY(std::any_of(example.begin(), example.end(),
+                            [](const learning::SequenceStep &s) { return s.move.isRotation(); }));
     }
 
     void heldUpAtTheEntryIsNotAJam()
