@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 using namespace sc::core;
@@ -26,66 +27,63 @@ sim::SimulatedCellConfig configFor(const QString &part)
     return c;
 }
 
-/// Whether the ideal robot's approach descent (0.2 mm guarded steps from 5 mm above the face,
-/// at any of five step phases) at offset x reaches 2 mm below the face off the face.
-bool enters(const sim::SimulatedCellConfig &config, double x)
+/// The cell of @p config with an ideal robot (no errors) and no sensor noise, parts as @p errors.
+std::unique_ptr<sim::SimulatedCell> idealCell(const sim::SimulatedCellConfig &config,
+                                              const sim::PartErrors &errors)
 {
     sim::SimulatedCellConfig ideal = config;
     ideal.robot.errorsEnabled = false;
     ideal.sensorNoise = false;
     auto created = sim::SimulatedCell::create(ideal);
     if (!created)
-        return false;
-    sim::SimulatedCell &cell = **created;
-    cell.setPartErrors({});
+        qFatal("%s", qPrintable(created.error().toString()));
+    (*created)->setPartErrors(errors);
+    return std::move(*created);
+}
+
+/// Descends at offset @p x from 5 mm above the face in 0.2 mm steps, at any of five step phases,
+/// to @p depthM below it while @p goOn holds after each step; whether @p reached holds at the end.
+template<typename GoOn, typename Reached>
+bool descends(sim::SimulatedCell &cell, double x, double depthM, GoOn goOn, Reached reached)
+{
     const double hx = cell.config().robot.holeX + x;
     const double hy = cell.config().robot.holeY;
     for (int phase = 0; phase < 5; ++phase) {
         cell.resetPcd();
-        bool reached = true;
-        for (int k = 0; reached; ++k) {
-            const double depth = std::min(-5 * kMm - 0.04 * kMm * phase + 0.2 * kMm * k, 2 * kMm);
-            reached = cell.moveTo({hx, hy, -depth, 0.0}).hasValue();
-            if (depth >= 2 * kMm)
+        bool going = true;
+        for (int k = 0; going; ++k) {
+            const double depth = std::min(-5 * kMm - 0.04 * kMm * phase + 0.2 * kMm * k, depthM);
+            going = cell.moveTo({hx, hy, -depth, 0.0}).hasValue() && goOn(cell);
+            if (depth >= depthM)
                 break;
         }
-        if (reached && !cell.dislocated() && cell.solution().kind != sim::ContactKind::Face)
+        if (going && reached(cell))
             return true;
     }
     return false;
 }
 
-/// Whether the ideal robot's push straight down at the hole's axis (0.2 mm steps from 5 mm above
-/// the face to 4 mm below it, at any of five step phases) meshes a phase error of @p phase
-/// before the reading passes 31 N of compression (the −30 N threshold and a 1 N margin).
+/// Whether the ideal robot's approach descent at offset x reaches 2 mm below the face off the face.
+bool enters(const sim::SimulatedCellConfig &config, double x)
+{
+    auto cell = idealCell(config, {});
+    return descends(
+        *cell, x, 2 * kMm, [](sim::SimulatedCell &) { return true; },
+        [](sim::SimulatedCell &c) { return !c.dislocated() && c.solution().kind != sim::ContactKind::Face; });
+}
+
+/// Whether the ideal robot's push straight down at the hole's axis, to 4 mm below the face,
+/// meshes a phase error of @p phase before the reading passes 31 N of compression (the −30 N
+/// threshold and a 1 N margin).
 bool pushMeshes(const sim::SimulatedCellConfig &config, double phase)
 {
-    sim::SimulatedCellConfig ideal = config;
-    ideal.robot.errorsEnabled = false;
-    ideal.sensorNoise = false;
-    auto created = sim::SimulatedCell::create(ideal);
-    if (!created)
-        return false;
-    sim::SimulatedCell &cell = **created;
     sim::PartErrors e;
     e.phase = phase;
-    cell.setPartErrors(e);
-    const double hx = cell.config().robot.holeX;
-    const double hy = cell.config().robot.holeY;
-    for (int stepPhase = 0; stepPhase < 5; ++stepPhase) {
-        cell.resetPcd();
-        bool pushed = true;
-        for (int k = 0; pushed; ++k) {
-            const double depth = std::min(-5 * kMm - 0.04 * kMm * stepPhase + 0.2 * kMm * k, 4 * kMm);
-            pushed = cell.moveTo({hx, hy, -depth, 0.0}).hasValue() && !cell.dislocated()
-                && cell.solution().wrench.fz() > -31.0;
-            if (depth >= 4 * kMm)
-                break;
-        }
-        if (pushed && cell.solution().meshed)
-            return true;
-    }
-    return false;
+    auto cell = idealCell(config, e);
+    return descends(
+        *cell, 0.0, 4 * kMm,
+        [](sim::SimulatedCell &c) { return !c.dislocated() && c.solution().wrench.fz() > -31.0; },
+        [](sim::SimulatedCell &c) { return c.solution().meshed; });
 }
 
 } // namespace
