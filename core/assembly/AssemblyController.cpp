@@ -113,10 +113,10 @@ bool AssemblyController::wentDown(const Observation &before, const Observation &
     // ΔFz / k_axial: the teeth bit or a chamfer took the shaft, progress along the assembly path
     // even when the loads of the new contact raise E. Half a Z increment of travel (2.9 N for the
     // default PCD) is fifteen times the sensor's noise: a move that changes nothing never counts.
-    const double descentM = (after.wrench.fz() - before.wrench.fz()) / m_geometry.pcdAxialStiffness
-        - (after.depthM - before.depthM);
-    return before.compressed && std::abs(after.depthM - before.depthM) < 1e-9
-        && descentM >= 0.5 * m_profile.increments.z;
+    if (!before.compressed || std::abs(after.depthM - before.depthM) > 1e-9)
+        return false;
+    const double descentM = (after.wrench.fz() - before.wrench.fz()) / m_geometry.pcdAxialStiffness;
+    return descentM >= 0.5 * m_profile.increments.z;
 }
 
 void AssemblyController::setPhase(TaskPhase phase)
