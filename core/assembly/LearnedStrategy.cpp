@@ -49,6 +49,9 @@ LearnedStrategy::LearnedStrategy(const learning::TuningProfile &profile,
     , m_spiral(profile)
     , m_limitSteps(
           std::max(1, static_cast<int>(std::lround(profile.rotation.limit / profile.increments.theta))))
+    , m_largestSearchSize(profile.searchSizes.empty()
+                              ? 1
+                              : *std::max_element(profile.searchSizes.begin(), profile.searchSizes.end()))
 { }
 
 void LearnedStrategy::beginAssembly(int)
@@ -301,10 +304,7 @@ Move LearnedStrategy::easedFirst(const Observation &now, const Move &move)
     if (now.state.phase != learning::TaskPhase::FineMotion || now.state.level(2) > kEaseOffFromFzLevel
         || !(move.isTranslation() || move.isRotation()))
         return move;
-    const int largestSize = m_profile.searchSizes.empty()
-        ? 1
-        : *std::max_element(m_profile.searchSizes.begin(), m_profile.searchSizes.end());
-    if (move.isRotation() && move.steps <= largestSize && now.state.level(5) != 0
+    if (move.isRotation() && move.steps <= m_largestSearchSize && now.state.level(5) != 0
         && move.kind == m_profile.corrective.forReading(5, now.state.level(5)).kind) {
         // Pressed on a tooth chamfer that wound the PCD's torsion spring (a push that stopped at
         // the threshold beyond the push capture): turning the way Mz says, by no more than a search
@@ -442,10 +442,7 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         // Teeth on teeth: nothing says which way; go on the same way (rotation search), in steps
         // of the largest search size (a jump to the other side keeps that step too).
         if (!m_rotating || m_rotating->kind != move.kind) {
-            const int largest = m_profile.searchSizes.empty()
-                ? 1
-                : *std::max_element(m_profile.searchSizes.begin(), m_profile.searchSizes.end());
-            m_rotating = Move(move.kind, std::clamp(largest, 1, Move::kMaxSteps));
+            m_rotating = Move(move.kind, std::clamp(m_largestSearchSize, 1, Move::kMaxSteps));
         }
         return;
     }

@@ -76,6 +76,7 @@ private:
     std::unordered_map<learning::StateKey, std::unordered_set<std::uint8_t>> m_failed;
     bool m_randomDone = false;
     int m_limitSteps = 10; ///< rotation limit in θ increments
+    int m_largestSearchSize = 1; ///< the largest of the profile's search sizes, in increments
     int m_exhaustedSigns = 0; ///< bit 0: + side searched to the limit, bit 1: − side
     std::optional<learning::Move> m_rotating; ///< the rotation search in progress
     std::optional<int> m_meshSteps; ///< phase (increments from nominal) where a probe felt the teeth bite

@@ -29,8 +29,8 @@ struct AssemblyGeometry;
  * counting with W let plain shafts succeed in fewer moves than the "limit". The phase capture
  * angle is measured too: the largest phase error that a push straight down meshes before it
  * reaches the compressive Fz threshold. It is narrower than the geometric one (the tooth
- * chamfers over the mean tooth radius, 4.7° for the default spline) because the chamfers turn
- * the shaft only as far as the PCD's torsion spring gives under the push (3.2°): counting with
+ * chamfers over the mean tooth radius, 4.60° for the default spline) because the chamfers turn
+ * the shaft only as far as the PCD's torsion spring gives under the push (3.53°): counting with
  * the geometric angle credited a push alone with phase errors that need a rotation.
  *
  * The shaft's offset from the hole is the part's error less the robot's constant accuracy
