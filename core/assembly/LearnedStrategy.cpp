@@ -25,6 +25,13 @@ constexpr int kFineFailureBudget = 6;
 /// Fz level (compression) from which fine motion eases off before a lateral or rotation move:
 /// 20 N and more (5 N regions, TuningProfile).
 constexpr int kEaseOffFromFzLevel = -4;
+/// Growth of the side load along a face step, per metre of the step, from which the tip counts as
+/// held rather than sliding (tipHeld). Sliding over the face, friction caps the load (μ·Fz, about
+/// 2 N at the contact level): over the last 50 of seeds 1-16 a second face step on the face changed
+/// it by 0.4 N at most, 0.8 N/mm. Held in the hole's entry, the PCD's lateral spring (42 lb/in =
+/// 7.4 N/mm, Table IV) and its cocking take the step: 2.0-2.5 N a step, 4-5 N/mm. Our choice is
+/// between, 2 N/mm; 1 and 3 N/mm gave identical campaigns.
+constexpr double kHeldTipNPerM = 2000.0;
 /// Lateral steps towards the side a moment-only contact points to, before the phase probes. Over
 /// seeds 1-16 (before the ease-off): none 1.72, one 1.45, two 1.40, three 1.46, four 1.60 moves per oracle
 /// move (spline).
@@ -33,6 +40,20 @@ constexpr int kFaceSteps = 2;
 learning::TaskPhase phase(const Observation &o)
 {
     return o.state.phase;
+}
+
+/// The tip stayed where it was during the lateral @p move (@p stepM a increment): the side load
+/// along the move grew by at least kHeldTipNPerM times the move's length.
+bool tipHeld(const Observation &before, const learning::Move &move, const Observation &after, double stepM)
+{
+    const bool alongX = move.kind == MoveKind::PlusX || move.kind == MoveKind::MinusX;
+    const bool alongY = move.kind == MoveKind::PlusY || move.kind == MoveKind::MinusY;
+    if (!alongX && !alongY)
+        return false;
+    const double sign = move.kind == MoveKind::PlusX || move.kind == MoveKind::PlusY ? 1.0 : -1.0;
+    const double grew
+        = alongX ? after.wrench.fx() - before.wrench.fx() : after.wrench.fy() - before.wrench.fy();
+    return sign * grew >= kHeldTipNPerM * stepM * move.steps;
 }
 
 bool lateralQuiet(const learning::State &s)
@@ -76,6 +97,7 @@ void LearnedStrategy::beginAssembly(int)
     m_spiralY = 0;
     m_fineFailures = 0;
     m_faceSteps = 0;
+    m_faceStepTotal = 0;
     m_faceStepping = false;
     m_faceContinue = false;
     m_afterEase.reset();
@@ -221,8 +243,11 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
         if (m_probes == 1)
             sign = -m_probeSign;
-        if (const int fz = now.state.level(2); fz <= -3)
-            return Move(MoveKind::RetractZ, -fz - 2); // pressed hard: ease off so that the teeth can turn
+        // Pressed hard (a free insertion that stopped on the tooth ends) the probe turns under the
+        // load: the teeth slide on the tooth ends and drop into mesh where the phase comes right,
+        // so easing off first (as we did) only costs its move. Over seeds 1-16 that move was 1.29
+        // -> 1.26 moves per oracle move (spline), success 100 % either way; over three
+        // 39,000-assembly campaigns (seeds 1-3) 22 aborts with the ease, 15 without.
         const int at = stepsFromNominal(now);
         const int target = sign * std::max(1, m_limitSteps - 2);
         m_probeSign = sign;
@@ -399,6 +424,17 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         // same: not undone; the new state decides.
         m_faceStepping = false;
         m_search = {};
+        m_faceStepTotal += move.steps;
+        if (m_faceSteps >= 2 && phase(after) == learning::TaskPhase::FineMotion && after.compressed
+            && tipHeld(before, move, after, m_profile.increments.xy)) {
+            // The side load grew with the step as a spring does: the tip did not slide over the
+            // face, it is held in the hole's entry, and the steps went away from the hole. The
+            // shaft was over the hole with its teeth on the teeth: go back, and probe the phase.
+            m_faceContinue = false;
+            m_faceSteps = kFaceSteps;
+            m_pendingUndo = Move(move.opposite().kind, std::clamp(m_faceStepTotal, 1, Move::kMaxSteps));
+            return;
+        }
         // Still pressed the same way about the same axis: the rim is still under the tip.
         const int level = after.state.level(m_faceAxis);
         m_faceContinue

@@ -222,6 +222,44 @@ private Q_SLOTS:
             QVERIFY2(rec.moves.size() <= std::size_t(maxMoves), qPrintable(trace));
     }
 
+    void faceStepsTheTipDoesNotFollowAreTakenBack_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("dyMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Inside the lateral capture, beyond the phase capture: the tip rests in the hole's entry
+        // with the teeth on the teeth, and the moment points away from the hole. Two face steps
+        // load the PCD's lateral spring instead of moving the tip; they are taken back and the
+        // phase is probed. (The first row is seed 1's part 153, which took 11 moves when the
+        // steps went on; before this rule these rows took 9-11.)
+        QTest::newRow("-0.53 +0.42, +6.9°") << -0.53 << 0.42 << 6.9;
+        QTest::newRow("-0.65 0, +7°") << -0.65 << 0.0 << 7.0;
+        QTest::newRow("-0.65 0, -7°") << -0.65 << 0.0 << -7.0;
+        QTest::newRow("+0.53 -0.53, +7°") << 0.53 << -0.53 << 7.0;
+        QTest::newRow("+0.53 -0.53, -7°") << 0.53 << -0.53 << -7.0;
+    }
+    void faceStepsTheTipDoesNotFollowAreTakenBack()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, dyMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
+        learning::ExperienceBase base;
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        QString trace;
+        for (const auto &m : rec.moves)
+            trace += m.move.name() + QLatin1Char(' ');
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
+        checkRecords(rec);
+        // approach, the two face steps, back, at most two probes, the insertion
+        QVERIFY2(rec.moves.size() >= 5 && rec.moves.size() <= 7, qPrintable(trace));
+        const learning::Move step = rec.moves[1].move;
+        QVERIFY2(step.isTranslation() && rec.moves[2].move == step, qPrintable(trace));
+        QVERIFY2(rec.moves[3].move == learning::Move(step.opposite().kind, 2), qPrintable(trace));
+        QVERIFY2(rec.moves[4].move.isRotation(), qPrintable(trace));
+    }
+
     void aTurnThatLetsTheTeethBiteCarriedTheTask_data()
     {
         QTest::addColumn<double>("dxMm");

@@ -1,11 +1,13 @@
 // The learned strategy's rules of the cell's physics, one observation at a time (no simulator):
-// what it does on a moment-only contact, when pressed hard, after a push that did not ride down
-// or that wound the PCD's torsion spring, and with a side load before the insertion. tst_assemblycontroller
-// runs the same rules against the simulated physics.
+// what it does on a moment-only contact (and when the tip does not follow its steps), when pressed hard,
+// after a push that did not ride down or that wound the PCD's torsion spring, and with a side load before the
+// insertion. tst_assemblycontroller runs the same rules against the simulated physics.
 #include "core/assembly/LearnedStrategy.h"
 #include "core/learning/LevelWeights.h"
 
 #include <QTest>
+
+#include <cmath>
 
 using namespace sc::core;
 using learning::Move;
@@ -110,6 +112,76 @@ private Q_SLOTS:
         const auto third = strategy.nextMove(onChamfer, TaskPhase::FineMotion);
         QVERIFY(third);
         QCOMPARE(third->kind, MoveKind::GuardedInsert);
+    }
+
+    void twoFaceStepsTheTipDidNotFollowGoBackAndProbeThePhase_data()
+    {
+        QTest::addColumn<double>("fxAfterSecond");
+        QTest::addColumn<QString>("third");
+        // My-1 on the face: +X twice. After the first step Fx is 3.4 N. Held in the hole's entry
+        // the second step loads the PCD's lateral spring further (the simulated cell: +2.0-2.5 N);
+        // sliding over the face, friction caps the load (at most +0.4 N).
+        QTest::newRow("held: +2.1 N, back and probe") << 5.5 << QStringLiteral("-X×2");
+        QTest::newRow("held: +1.1 N, back and probe") << 4.5 << QStringLiteral("-X×2");
+        QTest::newRow("sliding: +0.2 N, push") << 3.6 << QStringLiteral("free-insert");
+        QTest::newRow("sliding: -0.9 N, push") << 2.5 << QStringLiteral("free-insert");
+    }
+    void twoFaceStepsTheTipDidNotFollowGoBackAndProbeThePhase()
+    {
+        QFETCH(double, fxAfterSecond);
+        QFETCH(QString, third);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto onFace = observe(profile, TaskPhase::FineMotion, {0, 0, -2, 0, -1, 0}, true);
+        const auto first = strategy.nextMove(onFace, TaskPhase::FineMotion);
+        QVERIFY(first);
+        QCOMPARE(first->name(), QStringLiteral("+X"));
+        auto afterFirst = observe(profile, TaskPhase::FineMotion, {1, 0, -2, 0, -4, 0}, true);
+        afterFirst.wrench.v[0] = 3.4;
+        strategy.moveDone(onFace, *first, afterFirst, MoveOutcome::Failed);
+        const auto second = strategy.nextMove(afterFirst, TaskPhase::FineMotion);
+        QVERIFY(second);
+        QCOMPARE(second->name(), QStringLiteral("+X"));
+        auto afterSecond = observe(profile, TaskPhase::FineMotion, {2, 0, -2, 0, -5, 0}, true);
+        afterSecond.wrench.v[0] = fxAfterSecond;
+        strategy.moveDone(afterFirst, *second, afterSecond, MoveOutcome::Failed);
+        const auto next = strategy.nextMove(afterSecond, TaskPhase::FineMotion);
+        QVERIFY(next);
+        QCOMPARE(next->name(), third);
+        if (next->kind == MoveKind::GuardedInsert)
+            return;
+        // Back where the approach ended, with the same moment: teeth on teeth over the hole, so
+        // the phase probe comes now, not another face step.
+        strategy.moveDone(afterSecond, *next, onFace, MoveOutcome::Succeeded);
+        const auto probe = strategy.nextMove(onFace, TaskPhase::FineMotion);
+        QVERIFY(probe);
+        QVERIFY2(probe->isRotation(), qPrintable(probe->name()));
+    }
+
+    void theProbeOnTeethPressedHardTurnsUnderTheLoad_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        // A free insertion stopped at the Fz threshold on the tooth ends, no Mz: the teeth can turn
+        // under the load and drop into mesh, so the probe comes at once (no ease-off first).
+        QTest::newRow("Fz-5") << QList<int> {0, 0, -5, 0, 0, 0};
+        QTest::newRow("Fz-5, small side load") << QList<int> {-1, 1, -5, 1, 1, 0};
+        QTest::newRow("Fz-3") << QList<int> {0, 0, -3, 0, 0, 0};
+    }
+    void theProbeOnTeethPressedHardTurnsUnderTheLoad()
+    {
+        QFETCH(QList<int>, levels);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const auto pressed = observe(profile, TaskPhase::FineMotion, levels, true, levels[2] <= -5);
+        const auto m = strategy.nextMove(pressed, TaskPhase::FineMotion);
+        QVERIFY(m);
+        QVERIFY2(m->isRotation(), qPrintable(m->name()));
+        const int limit = static_cast<int>(std::lround(profile.rotation.limit / profile.increments.theta));
+        QCOMPARE(m->steps, limit - 2); // to the probe's end of the rotation range
     }
 
     void theFreeInsertionComesFirstWhateverTheSideLoad_data()
