@@ -43,7 +43,10 @@ bool finiteWrench(const calibration::Wrench &w)
 }
 
 /// INSERT of many rows in one statement: binding and stepping one statement per row costs more
-/// than the row itself. Statements are prepared once per row count and kept.
+/// than the row itself. Statements are prepared once per row count and kept. Binding is most of
+/// what is left (Qt 6.4 names every position it binds), but the values stay bound: written into
+/// the SQL as text they stored 16-25 % faster, and SQLite 3.40 read about 1 in 12,000 of them
+/// back one ulp off (tst_experiencestore, numbersReadBackBitForBit).
 class MultiRowInsert
 {
 public:

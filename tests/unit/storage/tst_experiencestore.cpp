@@ -12,6 +12,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 using namespace sc::core::learning;
@@ -217,6 +218,51 @@ private Q_SLOTS:
             QCOMPARE(y.outcome, x.outcome);
         }
         QVERIFY(!store.assembly(99));
+    }
+
+    void numbersReadBackBitForBit_data()
+    {
+        QTest::addColumn<double>("value");
+        // Readings are bound as doubles, not written into the SQL as text: SQLite 3.40 reads
+        // some decimal texts one ulp off (about 1 in 12,000 of readings between 1e-12 and 1e5;
+        // the last four rows are such values), so the stored wrench would not replay exactly.
+        QTest::newRow("1/3") << 1.0 / 3.0;
+        QTest::newRow("0.1 + 0.2") << 0.1 + 0.2;
+        QTest::newRow("-2/7 N") << -2.0 / 7.0;
+        QTest::newRow("tiny") << 1.0e-300;
+        QTest::newRow("largest") << 1.7976931348623157e308;
+        QTest::newRow("integral") << -30.0;
+        QTest::newRow("text off: -0.01863644540022809") << -0.01863644540022809;
+        QTest::newRow("text off: -2.476220602239901e-05") << -2.476220602239901e-05;
+        QTest::newRow("text off: -5.114942166678194e-05") << -5.114942166678194e-05;
+        QTest::newRow("text off: -2.760610609046858e-10") << -2.760610609046858e-10;
+    }
+    void numbersReadBackBitForBit()
+    {
+        QFETCH(double, value);
+        QTemporaryDir dir;
+        auto db = Database::open(dir.filePath(QStringLiteral("n.db")));
+        QVERIFY(db);
+        ExperienceStore store(**db);
+        AssemblyRecord a = assembly(1, true);
+        MoveRecord &m = a.moves[1];
+        m.commanded.x = value;
+        m.commanded.theta = -value;
+        m.wrench.v = {value, -value, value / 3.0, value * 0.7, -value / 9.0, value};
+        m.e = std::abs(value);
+        m.eBefore = std::abs(value) / 7.0;
+        a.cycleTimeS = value == 0.0 ? 1.0 : std::abs(value);
+        QVERIFY(store.persistAssembly(a, nullptr));
+        const auto back = store.assembly(a.id);
+        QVERIFY2(back, qPrintable(back ? QString() : back.error().toString()));
+        const MoveRecord &y = back->moves[1];
+        const auto same = [](double p, double q) { return std::memcmp(&p, &q, sizeof p) == 0; };
+        QVERIFY2(same(y.commanded.x, m.commanded.x), qPrintable(QString::number(y.commanded.x, 'g', 17)));
+        QVERIFY(same(y.commanded.theta, m.commanded.theta));
+        for (std::size_t i = 0; i < m.wrench.v.size(); ++i)
+            QVERIFY2(same(y.wrench.v[i], m.wrench.v[i]), qPrintable(QString::number(y.wrench.v[i], 'g', 17)));
+        QVERIFY(same(y.e, m.e));
+        QVERIFY(same(y.eBefore, m.eBefore));
     }
 
     void failedTransactionLeavesNothing()
