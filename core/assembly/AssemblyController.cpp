@@ -69,6 +69,7 @@ Observation AssemblyController::observationOf(const calibration::Wrench &w, cons
     o.state = m_discretiser.discretise(w, m_phase);
     o.e = m_weights.evaluate(o.state);
     o.compressed = w.fz() <= -0.5 * m_profile.termination.pointContactForce;
+    o.heldUpM = std::max(0.0, -w.fz()) / m_geometry.pcdAxialStiffness;
     o.thresholdCrossed = thresholdCrossed(w);
     o.splined = m_geometry.splined;
     return o;

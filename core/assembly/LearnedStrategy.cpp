@@ -447,10 +447,15 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         m_probing = false; // the next probe, or what the new state says, is decided in nextMove
         if (after.state == before.state)
             return;
-        if (after.state.magnitude(2) < before.state.magnitude(2)) {
-            // This phase eased the axial load: the teeth are biting. Stay and go on from here (a
-            // side load that comes with it is corrected next); a spiral later searches at this
-            // phase. E alone is no evidence: a side level flickering down lowers it too.
+        if (before.heldUpM - after.heldUpM >= 0.5 * m_profile.increments.z) {
+            // This phase let the tip down by half a Z increment or more (2.9 N off the PCD's axial
+            // spring, as AssemblyController::wentDown): the teeth are biting. Stay and go on from
+            // here (a side load that comes with it is corrected next); a spiral later searches at
+            // this phase. E alone is no evidence: a side level flickering down lowers it too. Nor
+            // is the Fz level: where the approach stopped near a region edge, the robot's
+            // repeatability moves Fz across it with no bite (56 probes over seeds 1-16 eased Fz by
+            // a level and 0-1.5 N, and the push after them stalled). Over seeds 1-48: 1.269 ->
+            // 1.262 moves per oracle move (assemblies 20-199).
             m_probes = 3;
             m_meshSteps = stepsFromNominal(after);
         }

@@ -19,6 +19,9 @@ struct Observation
     double depthM = 0.0; ///< commanded tip depth below the hole's top face (negative: above)
     double rotationRad = 0.0; ///< commanded θ minus the nominal θ of the hole
     bool compressed = false; ///< Fz at or beyond the contact level: the shaft is held up
+    /// How far the PCD's axial spring is compressed (−Fz / its stiffness), m: the tip rides this far
+    /// above where it would be unloaded. A move that lowers it let the tip down.
+    double heldUpM = 0.0;
     bool thresholdCrossed = false; ///< a force threshold of the profile is crossed (§7.3.1)
     bool splined = true; ///< the part has a spline phase to find (AssemblyGeometry::splined)
 };

@@ -2,6 +2,7 @@
 // what it does on a moment-only contact (and when the tip does not follow its steps), when pressed hard,
 // after a push that did not ride down or that wound the PCD's torsion spring, and with a side load before the
 // insertion. tst_assemblycontroller runs the same rules against the simulated physics.
+#include "core/assembly/AssemblyGeometry.h"
 #include "core/assembly/LearnedStrategy.h"
 #include "core/learning/LevelWeights.h"
 
@@ -158,6 +159,44 @@ private Q_SLOTS:
         const auto probe = strategy.nextMove(onFace, TaskPhase::FineMotion);
         QVERIFY(probe);
         QVERIFY2(probe->isRotation(), qPrintable(probe->name()));
+    }
+
+    void aProbeBitesOnlyWhenItLetsTheTipDown_data()
+    {
+        QTest::addColumn<double>("reliefN");
+        QTest::addColumn<QString>("next");
+        // The first probe took the Fz level from -2 to -1. Half a Z increment of descent (0.2 mm,
+        // 2.9 N at the PCD's 84 lb/in) is a bite: stay at this phase and push. Less is the robot's
+        // repeatability moving Fz across a region edge: probe the other end.
+        QTest::newRow("6 N off: a bite, push") << 6.0 << QStringLiteral("free-insert");
+        QTest::newRow("3 N off: a bite, push") << 3.0 << QStringLiteral("free-insert");
+        QTest::newRow("0.8 N off: the other end") << 0.8 << QStringLiteral("-T×15");
+        QTest::newRow("2.5 N off: the other end") << 2.5 << QStringLiteral("-T×15");
+    }
+    void aProbeBitesOnlyWhenItLetsTheTipDown()
+    {
+        QFETCH(double, reliefN);
+        QFETCH(QString, next);
+        learning::TuningProfile profile;
+        profile.rotation.positiveFirst = true;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        const double k = assembly::AssemblyGeometry {}.pcdAxialStiffness;
+        auto onTeeth = observe(profile, TaskPhase::FineMotion, {0, 0, -2, 0, 0, 0}, true);
+        onTeeth.wrench.v[2] = -10.2;
+        onTeeth.heldUpM = 10.2 / k;
+        const auto probe = strategy.nextMove(onTeeth, TaskPhase::FineMotion);
+        QVERIFY(probe);
+        QCOMPARE(probe->name(), QStringLiteral("+T×8"));
+        auto eased = observe(profile, TaskPhase::FineMotion, {0, 0, -1, 0, 0, 0}, true);
+        eased.wrench.v[2] = -10.2 + reliefN;
+        eased.heldUpM = (10.2 - reliefN) / k;
+        eased.rotationRad = 8 * profile.increments.theta;
+        strategy.moveDone(onTeeth, *probe, eased, MoveOutcome::Succeeded);
+        const auto m = strategy.nextMove(eased, TaskPhase::FineMotion);
+        QVERIFY(m);
+        QCOMPARE(m->name(), next);
     }
 
     void theProbeOnTeethPressedHardTurnsUnderTheLoad_data()
