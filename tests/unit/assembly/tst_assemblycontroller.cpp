@@ -63,6 +63,17 @@ sim::PartErrors errors(double dxMm, double dyMm, double phaseDeg)
     return e;
 }
 
+/// One line a move (move, state before -> after, outcome), for failure messages.
+QString traceOf(const learning::AssemblyRecord &rec)
+{
+    QString trace;
+    for (const auto &m : rec.moves)
+        trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
+                     .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
+                     .arg(static_cast<int>(m.outcome));
+    return trace;
+}
+
 /// Checks what every record of every assembly must satisfy.
 void checkRecords(const learning::AssemblyRecord &rec)
 {
@@ -208,11 +219,7 @@ private Q_SLOTS:
         learning::ExperienceBase base;
         assembly::LearnedStrategy strategy(rig.profile, base, 1);
         const auto rec = rig.controller->run(strategy, 0);
-        QString trace;
-        for (const auto &m : rec.moves)
-            trace += QStringLiteral("%1 %2 -> %3 (%4)\n")
-                         .arg(m.move.name(), m.stateBefore.toString(), m.state.toString())
-                         .arg(static_cast<int>(m.outcome));
+        const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         checkRecords(rec);
         for (const auto &m : rec.moves)
@@ -247,9 +254,7 @@ private Q_SLOTS:
         learning::ExperienceBase base;
         assembly::LearnedStrategy strategy(rig.profile, base, 1);
         const auto rec = rig.controller->run(strategy, 0);
-        QString trace;
-        for (const auto &m : rec.moves)
-            trace += m.move.name() + QLatin1Char(' ');
+        const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         checkRecords(rec);
         // approach, the two face steps, back, at most two probes, the insertion

@@ -251,7 +251,7 @@ private Q_SLOTS:
         m.wrench.v = {value, -value, value / 3.0, value * 0.7, -value / 9.0, value};
         m.e = std::abs(value);
         m.eBefore = std::abs(value) / 7.0;
-        a.cycleTimeS = value == 0.0 ? 1.0 : std::abs(value);
+        a.cycleTimeS = std::abs(value);
         QVERIFY(store.persistAssembly(a, nullptr));
         const auto back = store.assembly(a.id);
         QVERIFY2(back, qPrintable(back ? QString() : back.error().toString()));
