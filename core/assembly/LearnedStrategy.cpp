@@ -27,10 +27,10 @@ constexpr int kFineFailureBudget = 6;
 constexpr int kEaseOffFromFzLevel = -4;
 /// Growth of the side load along a face step, per metre of the step, from which the tip counts as
 /// held rather than sliding (tipHeld). Sliding over the face, friction caps the load (μ·Fz, about
-/// 2 N at the contact level): over the last 50 of seeds 1-16 a second face step on the face changed
-/// it by 0.4 N at most, 0.8 N/mm. Held in the hole's entry, the PCD's lateral spring (42 lb/in =
-/// 7.4 N/mm, Table IV) and its cocking take the step: 2.0-2.5 N a step, 4-5 N/mm. Our choice is
-/// between, 2 N/mm; 1 and 3 N/mm gave identical campaigns.
+/// 2 N at the contact level): over seeds 1-16 (assemblies 20-199) a second face step on the face
+/// changed it by 0.4 N at most, 0.8 N/mm. Held in the hole's entry, the PCD's lateral spring
+/// (42 lb/in = 7.4 N/mm, Table IV) and its cocking take the step: 2.0-2.5 N a step, 4-5 N/mm.
+/// Our choice is between, 2 N/mm; 1 and 3 N/mm gave identical campaigns.
 constexpr double kHeldTipNPerM = 2000.0;
 /// Lateral steps towards the side a moment-only contact points to, before the phase probes. Over
 /// seeds 1-16 (before the ease-off): none 1.72, one 1.45, two 1.40, three 1.46, four 1.60 moves per oracle
