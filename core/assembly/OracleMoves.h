@@ -31,7 +31,12 @@ struct AssemblyGeometry;
  * reaches the compressive Fz threshold. It is narrower than the geometric one (the tooth
  * chamfers over the mean tooth radius, 4.60° for the default spline) because the chamfers turn
  * the shaft only as far as the PCD's torsion spring gives under the push (3.53°): counting with
- * the geometric angle credited a push alone with phase errors that need a rotation.
+ * the geometric angle credited a push alone with phase errors that need a rotation. The angle
+ * is measured on one push from the approach height; a noisy push can mesh more, and it stays a
+ * bound because the controller's guarded insertion stops a first push once it has wound the
+ * torsion spring to 60 % of its range (AssemblyController's kTorsionLimitNm). With that guard at
+ * 70 %, one assembly in 117,000 (39,000-assembly campaigns, seeds 1-3) meshed a 4.596° error
+ * with a single push at 31 N.
  *
  * The shaft's offset from the hole is the part's error less the robot's constant accuracy
  * offset (the tool is really where the robot puts it, Table XII), and the capture regions are
