@@ -42,8 +42,8 @@ learning::TaskPhase phase(const Observation &o)
     return o.state.phase;
 }
 
-/// The tip stayed where it was during the lateral @p move (@p stepM a increment): the side load
-/// along the move grew by at least kHeldTipNPerM times the move's length.
+/// The tip stayed where it was during the lateral @p move (@p stepM: one increment, m): the side
+/// load along the move grew by at least kHeldTipNPerM times the move's length.
 bool tipHeld(const Observation &before, const learning::Move &move, const Observation &after, double stepM)
 {
     const bool alongX = move.kind == MoveKind::PlusX || move.kind == MoveKind::MinusX;
@@ -243,11 +243,13 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
         if (m_probes == 1)
             sign = -m_probeSign;
-        // Pressed hard (a free insertion that stopped on the tooth ends) the probe turns under the
-        // load: the teeth slide on the tooth ends and drop into mesh where the phase comes right,
+        // Pressed hard (a free insertion that stopped on the tooth ends), the probe turns under
+        // the load: the teeth slide on the tooth ends and drop into mesh where the phase comes right,
         // so easing off first (as we did) only costs its move. Over seeds 1-16 that move was 1.29
         // -> 1.26 moves per oracle move (spline), success 100 % either way; over three
         // 39,000-assembly campaigns (seeds 1-3) 22 aborts with the ease, 15 without.
+        // The friction of the tooth ends at the 30 N threshold (μ 0.2 at the 10.3 mm mean tooth
+        // radius: 0.06 N·m) winds the PCD's torsion spring about 1° of its 5° range before they slide.
         const int at = stepsFromNominal(now);
         const int target = sign * std::max(1, m_limitSteps - 2);
         m_probeSign = sign;
