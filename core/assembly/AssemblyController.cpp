@@ -24,8 +24,7 @@ constexpr double kLateralCapacityN = 4.0 * 4.4482216152605;
 constexpr double kCockingCapacityNm = 18.0 * 4.4482216152605 * 0.0254;
 // Torsion: the PCD's 5° range (Table IV) on its torsion spring (PcdProfile's estimate,
 // 34 lb·in/rad): 0.335 N·m. A guarded insertion stops at 60 % of it, so that the chamfers of
-// the teeth never wind the spring past its range. The oracle's phase capture relies on it too
-// (OracleMoves.h): at 70 % a noisy first push can mesh beyond the angle the oracle counts.
+// the teeth never wind the spring past its range.
 constexpr double kTorsionRangeNm
     = 0.9 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
 constexpr double kTorsionLimitNm

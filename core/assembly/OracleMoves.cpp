@@ -21,7 +21,7 @@ OracleMoves::Capture OracleMoves::geometricCapture(const sim::PartProfile &part)
     return c;
 }
 
-OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN)
+OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config)
 {
     Capture c = geometricCapture(config.part);
     sim::SimulatedCellConfig ideal = config;
@@ -66,19 +66,29 @@ OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig 
         (enters(mid) ? in : out) = mid;
     }
     c.radiusM = in;
-
-    if (config.part.isSpline())
-        c.angleRad = measurePhaseCapture(cell, geometry, c.angleRad, pushLimitN);
     return c;
+}
+
+double OracleMoves::pushPhaseCapture(const sim::SimulatedCellConfig &config, double pushLimitN)
+{
+    const double geometricAngle = geometricCapture(config.part).angleRad;
+    if (!config.part.isSpline())
+        return geometricAngle;
+    sim::SimulatedCellConfig ideal = config;
+    ideal.robot.errorsEnabled = false;
+    ideal.sensorNoise = false;
+    auto created = sim::SimulatedCell::create(ideal);
+    if (!created)
+        return geometricAngle;
+    return measurePhaseCapture(**created, AssemblyGeometry::of(config), geometricAngle, pushLimitN);
 }
 
 double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const AssemblyGeometry &geometry,
                                         double geometricAngleRad, double pushLimitN)
 {
     // A push straight down at the hole's axis, from the approach height in the insertion's
-    // guarded steps, stopped where the controller's guards stop it: at the compressive Fz
-    // threshold (less a margin of ten times the sensor's noise, so that the count stays a lower
-    // bound for a push that noise lets go a little further), or when the PCD dislocates. The
+    // guarded steps, stopped at the compressive Fz threshold (less a margin of ten times the
+    // sensor's noise, for a push that noise lets go a little further) or when the PCD dislocates. The
     // tooth chamfers turn the shaft only as far as the PCD's torsion spring gives under the
     // push, so the phase error a push meshes is narrower than the chamfers (3.53° against 4.60°
     // for the default spline and PCD). Widest of five step phases and of both signs.

@@ -27,16 +27,14 @@ struct AssemblyGeometry;
  * It is wider than the geometric one (Eq. 5.2's W = the sum of the chamfer widths plus half the
  * clearance) because the PCD tilts under the entry-chamfer load and carries the tip further in;
  * counting with W let plain shafts succeed in fewer moves than the "limit". The phase capture
- * angle is measured too: the largest phase error that a push straight down meshes before it
- * reaches the compressive Fz threshold. It is narrower than the geometric one (the tooth
- * chamfers over the mean tooth radius, 4.60° for the default spline) because the chamfers turn
- * the shaft only as far as the PCD's torsion spring gives under the push (3.53°): counting with
- * the geometric angle credited a push alone with phase errors that need a rotation. The angle
- * is measured on one push from the approach height; a noisy push can mesh more, and it stays a
- * bound because the controller's guarded insertion stops a first push once it has wound the
- * torsion spring to 60 % of its range (AssemblyController's kTorsionLimitNm). With that guard at
- * 70 %, one assembly in 117,000 (39,000-assembly campaigns, seeds 1-3) meshed a 4.596° error
- * with a single push at 31 N.
+ * angle is the tooth chamfers' (their width over the mean tooth radius, plus half the
+ * clearance: 4.60° for the default spline), which is the contact model's own bound: beyond it the
+ * tooth ends rest on the tooth ends whatever the load, and no push turns the shaft into mesh. A
+ * push straight down from the approach height meshes less (pushPhaseCapture: 3.53° at the −30 N
+ * threshold), because the chamfers turn the shaft only as far as the PCD's torsion spring gives;
+ * but what a push meshes depends on the PCD's state when it starts. Counted with 3.53°, one
+ * assembly of seed 1's 39,000-assembly campaign used fewer moves than its count: a lateral step
+ * into the hole's entry, then one push that meshed 4.598° (part 29,122).
  *
  * The shaft's offset from the hole is the part's error less the robot's constant accuracy
  * offset (the tool is really where the robot puts it, Table XII), and the capture regions are
@@ -72,11 +70,16 @@ public:
         double angleRad = 0.0; ///< spline phase error (infinite for a plain shaft)
     };
 
-    /// @brief The capture regions of @p config's parts and PCD, measured with an ideal robot (no
-    /// errors, no noise): the radius by the approach's guarded descents to 2 mm below the top
-    /// face, bisected to 1 µm; the phase angle by pushes at the hole's axis that stop at
-    /// @p pushLimitN (the profile's compressive Fz threshold, N, negative), bisected to 0.001°.
-    static Capture measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN);
+    /// @brief The capture regions of @p config's parts and PCD: the radius measured with an ideal
+    /// robot (no errors, no noise) by the approach's guarded descents to 2 mm below the top face,
+    /// bisected to 1 µm; the phase angle the tooth chamfers' (geometricCapture).
+    static Capture measureCapture(const sim::SimulatedCellConfig &config);
+    /// @brief The largest phase error that a push straight down at the hole's axis, from the
+    /// approach height, meshes before it reaches @p pushLimitN (the profile's compressive Fz
+    /// threshold, N, negative), with an ideal robot; bisected to 0.001°. Not the count's angle
+    /// (a push from another PCD state can mesh more): it tells how much of the chamfers a push
+    /// alone uses. Infinite for a plain shaft.
+    static double pushPhaseCapture(const sim::SimulatedCellConfig &config, double pushLimitN);
     /// @brief The geometric capture regions (the chamfers alone), a lower bound of the measured ones.
     static Capture geometricCapture(const sim::PartProfile &part);
 

@@ -1,8 +1,7 @@
-// The oracle of issue 5: capture regions measured on the simulated physics (a descent just
-// inside enters while one just outside lands on the face, wider than the chamfers; a push just
-// inside the phase angle meshes while one just outside stops at the Fz threshold, narrower than
-// the tooth chamfers), and the count from a part's errors, the robot's offset and its
-// repeatability.
+// The oracle of issue 5: the lateral capture measured on the simulated physics (a descent just
+// inside enters while one just outside lands on the face, wider than the chamfers), the phase
+// angle the tooth chamfers' (no pose meshes beyond it; a push alone meshes less), and the count
+// from a part's errors, the robot's offset and its repeatability.
 #include "core/assembly/OracleMoves.h"
 #include "core/sim/SimulatedCell.h"
 
@@ -104,10 +103,11 @@ private Q_SLOTS:
         QFETCH(QString, part);
         const auto config = configFor(part);
         const auto geometric = OracleMoves::geometricCapture(config.part);
-        const auto measured = OracleMoves::measureCapture(config, -30.0);
-        qInfo("%s: capture radius %.4f mm (chamfers %.4f mm), angle %.3f° (chamfers %.3f°)", qPrintable(part),
-              measured.radiusM / kMm, geometric.radiusM / kMm, measured.angleRad / kDeg,
-              geometric.angleRad / kDeg);
+        const auto measured = OracleMoves::measureCapture(config);
+        const double pushAngle = OracleMoves::pushPhaseCapture(config, -30.0);
+        qInfo("%s: capture radius %.4f mm (chamfers %.4f mm), angle %.3f° (a push alone %.3f°)",
+              qPrintable(part), measured.radiusM / kMm, geometric.radiusM / kMm, measured.angleRad / kDeg,
+              pushAngle / kDeg);
         // The PCD tilts under the chamfer load and carries the tip further in than the chamfers reach.
         QVERIFY(measured.radiusM > geometric.radiusM);
         QVERIFY(measured.radiusM < geometric.radiusM + 0.5 * kMm);
@@ -115,27 +115,73 @@ private Q_SLOTS:
         QVERIFY(!enters(config, measured.radiusM + 5e-6));
         if (!config.part.isSpline()) {
             QVERIFY(std::isinf(measured.angleRad));
+            QVERIFY(std::isinf(pushAngle));
             return;
         }
-        // The PCD's torsion spring lets the tooth chamfers turn the shaft only part of their width
-        // before the push reaches the threshold; both signs, from either side of the edge.
-        QVERIFY(measured.angleRad < geometric.angleRad);
-        QVERIFY(measured.angleRad > 0.5 * geometric.angleRad);
+        // The count's angle is the tooth chamfers' own.
+        QCOMPARE(measured.angleRad, geometric.angleRad);
+        // A push alone: the PCD's torsion spring lets the tooth chamfers turn the shaft only part
+        // of their width before the push reaches the threshold; both signs, either side of the edge.
+        QVERIFY(pushAngle < geometric.angleRad);
+        QVERIFY(pushAngle > 0.5 * geometric.angleRad);
         for (const double sign : {1.0, -1.0}) {
-            QVERIFY(pushMeshes(config, sign * (measured.angleRad - 0.01 * kDeg)));
-            QVERIFY(!pushMeshes(config, sign * (measured.angleRad + 0.01 * kDeg)));
+            QVERIFY(pushMeshes(config, sign * (pushAngle - 0.01 * kDeg)));
+            QVERIFY(!pushMeshes(config, sign * (pushAngle + 0.01 * kDeg)));
         }
         // A lower compressive threshold stops the push earlier: less of the chamfers is used.
-        QVERIFY(OracleMoves::measureCapture(config, -15.0).angleRad < measured.angleRad);
+        QVERIFY(OracleMoves::pushPhaseCapture(config, -15.0) < pushAngle);
         // A softer torsion spring lets the chamfers turn the shaft further, up to their whole
         // width: the region widens with it.
         sim::SimulatedCellConfig soft = config;
         soft.pcd.torsionStiffnessNmPerRad /= 4.0;
-        const double softAngle = OracleMoves::measureCapture(soft, -30.0).angleRad;
+        const double softAngle = OracleMoves::pushPhaseCapture(soft, -30.0);
         qInfo("a quarter of the torsion stiffness: %.3f°", softAngle / kDeg);
-        QVERIFY(softAngle > measured.angleRad);
+        QVERIFY(softAngle > pushAngle);
+        QVERIFY(softAngle <= geometric.angleRad);
         QVERIFY(pushMeshes(soft, softAngle - 0.01 * kDeg));
         QVERIFY(!pushMeshes(soft, softAngle + 0.01 * kDeg));
+    }
+
+    void noPoseMeshesBeyondTheChamfers_data()
+    {
+        QTest::addColumn<double>("torsionScale");
+        QTest::newRow("default torsion spring") << 1.0;
+        QTest::newRow("a tenth of its stiffness") << 0.1;
+    }
+    void noPoseMeshesBeyondTheChamfers()
+    {
+        // The count's phase angle is a bound whatever state a push starts from: 0.01° beyond the
+        // tooth chamfers, no pose of the tip (offsets across the entry, depths down to 4 mm, any
+        // torsion spring) meshes; 0.01° inside, with a soft spring, some do.
+        QFETCH(double, torsionScale);
+        sim::SimulatedCellConfig config = configFor(QStringLiteral("spline"));
+        config.pcd.torsionStiffnessNmPerRad *= torsionScale;
+        const double angle = OracleMoves::geometricCapture(config.part).angleRad;
+        int meshedInside = 0;
+        for (const double sign : {1.0, -1.0}) {
+            for (const double margin : {0.01 * kDeg, -0.01 * kDeg}) {
+                sim::PartErrors e;
+                e.phase = sign * (angle + margin);
+                for (const double x : {0.0, 0.3 * kMm, -0.6 * kMm, 0.9 * kMm}) {
+                    auto cell = idealCell(config, e);
+                    for (double depth = -1.0 * kMm; depth <= 4.0 * kMm; depth += 0.1 * kMm) {
+                        if (!cell->moveTo(
+                                {cell->config().robot.holeX + x, cell->config().robot.holeY, -depth, 0.0}))
+                            break;
+                        if (cell->dislocated())
+                            break;
+                        if (margin > 0)
+                            QVERIFY2(!cell->solution().meshed,
+                                     qPrintable(
+                                         QStringLiteral("%1 mm, %2 mm deep").arg(x / kMm).arg(depth / kMm)));
+                        else
+                            meshedInside += cell->solution().meshed ? 1 : 0;
+                    }
+                }
+            }
+        }
+        if (torsionScale < 1.0)
+            QVERIFY(meshedInside > 0);
     }
 
     void count_data()
