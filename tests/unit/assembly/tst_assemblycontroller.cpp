@@ -265,6 +265,43 @@ private Q_SLOTS:
         QVERIFY2(rec.moves[4].move.isRotation(), qPrintable(trace));
     }
 
+    void aPushOnTheToothChamfersMeshesWithoutATurn_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Within what the tooth chamfers turn the shaft under one push (3.0-3.2° here, the
+        // approach having stopped first): the push winds the PCD's torsion spring past 60 % of its
+        // range before the teeth mesh. Stopping it at 60 %, as the guard did, cost a turn and a
+        // second push (3 moves); at 70 % approach and push do it.
+        QTest::newRow("+3.0°") << 0.0 << 3.0;
+        QTest::newRow("+3.1°") << 0.0 << 3.1;
+        QTest::newRow("+3.2°") << 0.0 << 3.2;
+        QTest::newRow("-3.0°") << 0.0 << -3.0;
+        QTest::newRow("-3.2°") << 0.0 << -3.2;
+        QTest::newRow("0.6 mm off, +3.2°") << -0.6 << 3.2;
+    }
+    void aPushOnTheToothChamfersMeshesWithoutATurn()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, 0, phaseDeg), true);
+        learning::ExperienceBase base; // one unrelated example: no random start move
+        learning::State elsewhere;
+        elsewhere.phase = TaskPhase::Insertion;
+        elsewhere.levels = {0, 0, -1, 0, 0, 5};
+        base.addSequence({{elsewhere.key(), learning::Move(MoveKind::GuardedInsert), 1.0}});
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        const QString trace = traceOf(rec);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
+        checkRecords(rec);
+        QVERIFY2(rec.moves.size() == 2, qPrintable(trace));
+        // Never past the torsion spring's 5° range (Table IV; 34 lb·in/rad, PcdProfile).
+        const double rangeNm = 34.0 * 4.4482216152605 * 0.0254 * (5.0 * kDeg);
+        for (const auto &m : rec.moves)
+            QVERIFY2(std::abs(m.wrench.mz()) < rangeNm, qPrintable(trace));
+    }
+
     void aTurnThatLetsTheTeethBiteCarriedTheTask_data()
     {
         QTest::addColumn<double>("dxMm");
