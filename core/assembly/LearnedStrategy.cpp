@@ -97,7 +97,6 @@ void LearnedStrategy::beginAssembly(int)
     m_spiralY = 0;
     m_fineFailures = 0;
     m_faceSteps = 0;
-    m_faceStepTotal = 0;
     m_faceStepping = false;
     m_faceContinue = false;
     m_afterEase.reset();
@@ -426,15 +425,16 @@ void LearnedStrategy::moveDone(const Observation &before, const Move &move, cons
         // same: not undone; the new state decides.
         m_faceStepping = false;
         m_search = {};
-        m_faceStepTotal += move.steps;
         if (m_faceSteps >= 2 && phase(after) == learning::TaskPhase::FineMotion && after.compressed
             && tipHeld(before, move, after, m_profile.increments.xy)) {
             // The side load grew with the step as a spring does: the tip did not slide over the
             // face, it is held in the hole's entry, and the steps went away from the hole. The
             // shaft was over the hole with its teeth on the teeth: go back, and probe the phase.
             m_faceContinue = false;
+            // Every face step is the same move (the profile's corrective move for the moment).
+            const int back = m_faceSteps * move.steps;
             m_faceSteps = kFaceSteps;
-            m_pendingUndo = Move(move.opposite().kind, std::clamp(m_faceStepTotal, 1, Move::kMaxSteps));
+            m_pendingUndo = Move(move.opposite().kind, std::clamp(back, 1, Move::kMaxSteps));
             return;
         }
         // Still pressed the same way about the same axis: the rim is still under the tip.

@@ -90,7 +90,6 @@ private:
     int m_spiralY = 0;
     int m_fineFailures = 0; ///< failed corrective moves in fine motion this assembly
     int m_faceSteps = 0; ///< steps made towards a moment-only contact's side this assembly
-    int m_faceStepTotal = 0; ///< increments of those steps, for going back
     bool m_faceStepping = false; ///< the move in progress is such a step
     bool m_faceContinue = false; ///< the last step left the same moment: step on
     int m_faceAxis = 3; ///< the moment (3: Mx, 4: My) the steps follow
