@@ -28,6 +28,8 @@ include(cmake/SplineCellTargets.cmake)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql Svg Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The experience store binds its per-assembly rows on the handle under the Qt connection.
+find_package(SQLite3 REQUIRED)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)

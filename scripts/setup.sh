@@ -10,7 +10,7 @@ PACKAGES=(
   qt6-qpa-plugins libqt6sql6-sqlite libqt6svg6
   libqt6opengl6-dev libgl-dev libvulkan-dev libxkbcommon-dev
   libeigen3-dev libbenchmark-dev
-  socat sqlite3
+  socat sqlite3 libsqlite3-dev
   fonts-dejavu-core
   dpkg-dev file desktop-file-utils appstream groff-base man-db
 )

@@ -1,5 +1,7 @@
 #include "core/storage/ExperienceStore.h"
 
+#include "core/storage/SqliteStatement.h"
+
 #include "core/access/AuditLog.h"
 
 #include "core/learning/ExampleSequence.h"
@@ -43,15 +45,15 @@ bool finiteWrench(const calibration::Wrench &w)
 }
 
 /// INSERT of many rows in one statement: binding and stepping one statement per row costs more
-/// than the row itself. Statements are prepared once per row count and kept. Binding is most of
-/// what is left (Qt 6.4 names every position it binds), but the values stay bound: written into
-/// the SQL as text they stored 16-25 % faster, and SQLite 3.40 read about 1 in 12,000 of them
-/// back one ulp off (tst_experiencestore, numbersReadBackBitForBit).
+/// than the row itself. Statements are prepared once per row count and kept. The values stay
+/// bound: written into the SQL as text they stored 16-25 % faster than through QSqlQuery, and
+/// SQLite 3.40 read about 1 in 12,000 of them back one ulp off (tst_experiencestore,
+/// numbersReadBackBitForBit).
 class MultiRowInsert
 {
 public:
-    MultiRowInsert(QSqlDatabase db, QString head, int columns, int chunk, QString tail = {})
-        : m_db(std::move(db))
+    MultiRowInsert(sqlite3 *db, QString head, int columns, int chunk, QString tail = {})
+        : m_db(db)
         , m_head(std::move(head))
         , m_tail(std::move(tail))
         , m_columns(columns)
@@ -61,7 +63,7 @@ public:
     int columns() const { return m_columns; }
 
     /// The prepared statement for @p rows rows (1…chunk()); nullptr when it cannot be prepared.
-    QSqlQuery *statement(int rows, QString *error)
+    SqliteStatement *statement(int rows, QString *error)
     {
         auto &slot = m_cache[rows];
         if (!slot) {
@@ -73,38 +75,35 @@ public:
             for (int r = 1; r < rows; ++r)
                 sql += QStringLiteral(", ") + row;
             sql += m_tail;
-            slot = std::make_unique<QSqlQuery>(m_db);
-            if (!slot->prepare(sql)) {
-                *error = slot->lastError().text();
-                slot.reset();
+            auto prepared = SqliteStatement::prepare(m_db, sql);
+            if (!prepared) {
+                *error = prepared.error().message;
                 return nullptr;
             }
+            slot = std::move(*prepared);
         }
         return slot.get();
     }
 
 private:
-    QSqlDatabase m_db;
+    sqlite3 *m_db;
     QString m_head;
     QString m_tail;
     int m_columns;
     int m_chunk;
-    std::map<int, std::unique_ptr<QSqlQuery>> m_cache;
+    std::map<int, std::unique_ptr<SqliteStatement>> m_cache;
 };
 
 } // namespace
 
 struct ExperienceStore::Statements
 {
-    explicit Statements(const QSqlDatabase &db)
-        : insertAssembly(db)
-        , insertMoveName(db)
-        , insertSequence(db)
-        , insertMoves(db,
-                      QStringLiteral(
-                          "INSERT INTO assembly_moves (assembly_id, move_index, phase, move_code, x, y, z, "
-                          "theta, fx, fy, fz, mx, my, mz, state_before, e_before, state_key, e, outcome)"),
-                      19, 32)
+    explicit Statements(sqlite3 *db)
+        : insertMoves(
+            db,
+            QStringLiteral("INSERT INTO assembly_moves (assembly_id, move_index, phase, move_code, x, y, z, "
+                           "theta, fx, fy, fz, mx, my, mz, state_before, e_before, state_key, e, outcome)"),
+            19, 32)
         , insertSteps(db,
                       QStringLiteral(
                           "INSERT INTO experience_steps (sequence_id, step_index, state_key, move_code, e)"),
@@ -117,13 +116,11 @@ struct ExperienceStore::Statements
               // The keys of one statement are distinct (a set), as PostgreSQL requires.
               QStringLiteral(" ON CONFLICT (state_key) DO UPDATE SET visits = "
                              "experience_states.visits + excluded.visits"))
-        , nextAssemblyId(db)
-        , nextSequenceId(db)
     { }
-    QSqlQuery insertAssembly, insertMoveName, insertSequence;
+    std::unique_ptr<SqliteStatement> insertAssembly, insertMoveName, insertSequence;
     MultiRowInsert insertMoves, insertSteps, upsertStates;
     std::set<int> knownMoveCodes; ///< codes experience_moves is known to hold (committed)
-    QSqlQuery nextAssemblyId, nextSequenceId;
+    std::unique_ptr<SqliteStatement> nextAssemblyId, nextSequenceId;
 };
 
 Migration ExperienceStore::migration()
@@ -182,14 +179,11 @@ Expected<void> ExperienceStore::prepare()
 {
     if (m_statements)
         return {};
-    auto s = std::make_unique<Statements>(m_db.connection());
-    const auto prep = [&](QSqlQuery &q, const char *sql) -> Expected<void> {
-        if (!q.prepare(QString::fromLatin1(sql)))
-            return makeError(sqlError(q, QStringLiteral("cannot prepare '%1'").arg(QString::fromLatin1(sql))),
-                             m_db.path());
-        return {};
-    };
-    for (auto [q, sql] : std::initializer_list<std::pair<QSqlQuery *, const char *>> {
+    sqlite3 *handle = SqliteStatement::handleOf(m_db.connection());
+    if (!handle)
+        return makeError(QStringLiteral("the experience store needs an open SQLite connection"), m_db.path());
+    auto s = std::make_unique<Statements>(handle);
+    for (auto [q, sql] : std::initializer_list<std::pair<std::unique_ptr<SqliteStatement> *, const char *>> {
              {&s->insertAssembly,
               "INSERT INTO assemblies (id, ordinal, strategy, part, seed, success, abort_reason, "
               "cycle_time_s, "
@@ -205,8 +199,12 @@ Expected<void> ExperienceStore::prepare()
              {&s->nextAssemblyId, "SELECT COALESCE(MAX(id), 0) + 1 FROM assemblies"},
              {&s->nextSequenceId, "SELECT COALESCE(MAX(id), 0) + 1 FROM experience_sequences"},
          }) {
-        if (auto ok = prep(*q, sql); !ok)
-            return ok.error();
+        auto prepared = SqliteStatement::prepare(handle, QString::fromLatin1(sql));
+        if (!prepared)
+            return makeError(QStringLiteral("cannot prepare '%1': %2")
+                                 .arg(QString::fromLatin1(sql), prepared.error().message),
+                             m_db.path());
+        *q = std::move(*prepared);
     }
     m_statements = std::move(s);
     return {};
@@ -214,25 +212,39 @@ Expected<void> ExperienceStore::prepare()
 
 namespace {
 
-Expected<std::int64_t> nextId(QSqlQuery &q, const QString &path)
+QString sqlError(const SqliteStatement &q, const QString &what)
 {
-    if (!q.exec() || !q.next())
+    return QStringLiteral("%1: %2").arg(what, q.error());
+}
+
+Expected<std::int64_t> nextId(SqliteStatement &q, const QString &path)
+{
+    const auto id = q.queryInteger();
+    if (!id)
         return makeError(sqlError(q, QStringLiteral("cannot choose an id")), path);
-    const std::int64_t id = q.value(0).toLongLong();
-    q.finish();
-    return id;
+    return *id;
+}
+
+/// Binds @p id, or NULL when it is 0 (an imported example has no assembly).
+void bindId(SqliteStatement &q, int index, std::int64_t id)
+{
+    if (id == 0)
+        q.bindNull(index);
+    else
+        q.bindInteger(index, id);
 }
 
 /// Inserts states (or counts one more visit of each), so the tables read by SQL alone.
-Expected<void> upsertStates(MultiRowInsert &ins, const std::set<StateKey> &keys,
-                            const QVariant &firstAssembly, int visits, const QString &path)
+/// @p firstAssembly is 0 for none (NULL).
+Expected<void> upsertStates(MultiRowInsert &ins, const std::set<StateKey> &keys, std::int64_t firstAssembly,
+                            int visits, const QString &path)
 {
     std::vector<StateKey> all(keys.begin(), keys.end());
     const int n = static_cast<int>(all.size());
     for (int start = 0; start < n; start += ins.chunk()) {
         const int rows = std::min(ins.chunk(), n - start);
         QString why;
-        QSqlQuery *q = ins.statement(rows, &why);
+        SqliteStatement *q = ins.statement(rows, &why);
         if (!q)
             return makeError(QStringLiteral("cannot prepare the states: %1").arg(why), path);
         for (int r = 0; r < rows; ++r) {
@@ -241,12 +253,12 @@ Expected<void> upsertStates(MultiRowInsert &ins, const std::set<StateKey> &keys,
             if (!state)
                 return makeError(QStringLiteral("invalid state key %1").arg(key), path);
             const int b = r * ins.columns();
-            q->bindValue(b + 0, static_cast<qint64>(key));
-            q->bindValue(b + 1, static_cast<int>(state->phase));
+            q->bindInteger(b + 0, static_cast<std::int64_t>(key));
+            q->bindInteger(b + 1, static_cast<int>(state->phase));
             for (int a = 0; a < kAxes; ++a)
-                q->bindValue(b + 2 + a, state->level(a));
-            q->bindValue(b + 8, firstAssembly);
-            q->bindValue(b + 9, visits);
+                q->bindInteger(b + 2 + a, state->level(a));
+            bindId(*q, b + 8, firstAssembly);
+            q->bindInteger(b + 9, visits);
         }
         if (!q->exec())
             return makeError(sqlError(*q, QStringLiteral("cannot store the visited states")), path);
@@ -254,50 +266,50 @@ Expected<void> upsertStates(MultiRowInsert &ins, const std::set<StateKey> &keys,
     return {};
 }
 
-Expected<void> insertMoveNames(QSqlQuery &q, const std::set<int> &codes, const QString &path)
+Expected<void> insertMoveNames(SqliteStatement &q, const std::set<int> &codes, const QString &path)
 {
     for (const int code : codes) {
         const auto m = Move::fromCode(code);
-        q.bindValue(0, code);
-        q.bindValue(1, m ? m.value().name() : QStringLiteral("invalid"));
+        q.bindInteger(0, code);
+        q.bindText(1, m ? m.value().name() : QStringLiteral("invalid"));
         if (!q.exec())
             return makeError(sqlError(q, QStringLiteral("cannot store move %1").arg(code)), path);
     }
     return {};
 }
 
-/// Stores one example with @p id; @p assembly is a null QVariant for imported examples.
-Expected<void> insertSequence(QSqlQuery &seqQ, MultiRowInsert &stepQ, std::uint32_t id,
-                              const QVariant &assembly, const QString &origin,
+/// Stores one example with @p id; @p assembly is 0 for imported examples (NULL).
+Expected<void> insertSequence(SqliteStatement &seqQ, MultiRowInsert &stepQ, std::uint32_t id,
+                              std::int64_t assembly, const QString &origin,
                               const std::vector<SequenceStep> &steps, const QString &now, const QString &path)
 {
     double total = 0.0;
     for (const auto &st : steps)
         total += st.e;
-    seqQ.bindValue(0, static_cast<qint64>(id));
-    seqQ.bindValue(1, assembly);
-    seqQ.bindValue(2, origin);
-    seqQ.bindValue(3, static_cast<int>(steps.size()));
-    seqQ.bindValue(4, total);
-    seqQ.bindValue(5, now);
+    seqQ.bindInteger(0, id);
+    bindId(seqQ, 1, assembly);
+    seqQ.bindText(2, origin);
+    seqQ.bindInteger(3, static_cast<std::int64_t>(steps.size()));
+    seqQ.bindReal(4, total);
+    seqQ.bindText(5, now);
     if (!seqQ.exec())
         return makeError(sqlError(seqQ, QStringLiteral("cannot store example %1").arg(id)), path);
     const int n = static_cast<int>(steps.size());
     for (int start = 0; start < n; start += stepQ.chunk()) {
         const int rows = std::min(stepQ.chunk(), n - start);
         QString why;
-        QSqlQuery *q = stepQ.statement(rows, &why);
+        SqliteStatement *q = stepQ.statement(rows, &why);
         if (!q)
             return makeError(QStringLiteral("cannot prepare the steps of example %1: %2").arg(id).arg(why),
                              path);
         for (int r = 0; r < rows; ++r) {
             const SequenceStep &st = steps[static_cast<std::size_t>(start + r)];
             const int b = r * stepQ.columns();
-            q->bindValue(b + 0, static_cast<qint64>(id));
-            q->bindValue(b + 1, start + r);
-            q->bindValue(b + 2, static_cast<qint64>(st.state));
-            q->bindValue(b + 3, static_cast<int>(st.move.code()));
-            q->bindValue(b + 4, st.e);
+            q->bindInteger(b + 0, id);
+            q->bindInteger(b + 1, start + r);
+            q->bindInteger(b + 2, static_cast<std::int64_t>(st.state));
+            q->bindInteger(b + 3, st.move.code());
+            q->bindReal(b + 4, st.e);
         }
         if (!q->exec())
             return makeError(
@@ -344,7 +356,7 @@ Expected<ExperienceStore::Persisted> ExperienceStore::persistAssembly(AssemblyRe
     std::set<int> codes; // move codes to name in experience_moves
 
     auto result = m_db.transaction([&](QSqlDatabase &) -> Expected<void> {
-        auto id = nextId(s.nextAssemblyId, path);
+        auto id = nextId(*s.nextAssemblyId, path);
         if (!id)
             return id.error();
         out.assemblyId = *id;
@@ -352,22 +364,25 @@ Expected<ExperienceStore::Persisted> ExperienceStore::persistAssembly(AssemblyRe
         int taskMoves = 0;
         for (const MoveRecord &m : record.moves)
             taskMoves += carriedTask(m.outcome) ? 1 : 0;
-        QSqlQuery &a = s.insertAssembly;
-        a.bindValue(0, static_cast<qint64>(out.assemblyId));
-        a.bindValue(1, record.ordinal);
-        a.bindValue(2, record.strategy);
-        a.bindValue(3, record.part);
-        a.bindValue(4, QString::number(record.seed));
-        a.bindValue(5, record.success ? 1 : 0);
-        a.bindValue(6, record.success ? QVariant() : QVariant(record.abortReason));
-        a.bindValue(7, record.cycleTimeS);
-        a.bindValue(8, static_cast<int>(record.moves.size()));
-        a.bindValue(9, taskMoves);
-        a.bindValue(10, record.visitedStates);
-        a.bindValue(11, record.newStates);
-        a.bindValue(12, record.profileName);
-        a.bindValue(13, record.profileVersion);
-        a.bindValue(14, now);
+        SqliteStatement &a = *s.insertAssembly;
+        a.bindInteger(0, out.assemblyId);
+        a.bindInteger(1, record.ordinal);
+        a.bindText(2, record.strategy);
+        a.bindText(3, record.part);
+        a.bindText(4, QString::number(record.seed));
+        a.bindInteger(5, record.success ? 1 : 0);
+        if (record.success)
+            a.bindNull(6);
+        else
+            a.bindText(6, record.abortReason);
+        a.bindReal(7, record.cycleTimeS);
+        a.bindInteger(8, static_cast<std::int64_t>(record.moves.size()));
+        a.bindInteger(9, taskMoves);
+        a.bindInteger(10, record.visitedStates);
+        a.bindInteger(11, record.newStates);
+        a.bindText(12, record.profileName);
+        a.bindInteger(13, record.profileVersion);
+        a.bindText(14, now);
         if (!a.exec())
             return makeError(sqlError(a, QStringLiteral("cannot store assembly %1").arg(record.ordinal)),
                              path);
@@ -378,27 +393,27 @@ Expected<ExperienceStore::Persisted> ExperienceStore::persistAssembly(AssemblyRe
         for (int first = 0; first < n; first += mi.chunk()) {
             const int rows = std::min(mi.chunk(), n - first);
             QString why;
-            QSqlQuery *mq = mi.statement(rows, &why);
+            SqliteStatement *mq = mi.statement(rows, &why);
             if (!mq)
                 return makeError(QStringLiteral("cannot prepare the moves: %1").arg(why), path);
             for (int r = 0; r < rows; ++r) {
                 const MoveRecord &m = record.moves[static_cast<std::size_t>(first + r)];
                 const int b = r * mi.columns();
-                mq->bindValue(b + 0, static_cast<qint64>(out.assemblyId));
-                mq->bindValue(b + 1, m.index);
-                mq->bindValue(b + 2, static_cast<int>(m.phase));
-                mq->bindValue(b + 3, static_cast<int>(m.move.code()));
-                mq->bindValue(b + 4, m.commanded.x);
-                mq->bindValue(b + 5, m.commanded.y);
-                mq->bindValue(b + 6, m.commanded.z);
-                mq->bindValue(b + 7, m.commanded.theta);
+                mq->bindInteger(b + 0, out.assemblyId);
+                mq->bindInteger(b + 1, m.index);
+                mq->bindInteger(b + 2, static_cast<int>(m.phase));
+                mq->bindInteger(b + 3, m.move.code());
+                mq->bindReal(b + 4, m.commanded.x);
+                mq->bindReal(b + 5, m.commanded.y);
+                mq->bindReal(b + 6, m.commanded.z);
+                mq->bindReal(b + 7, m.commanded.theta);
                 for (std::size_t i = 0; i < calibration::Wrench::kAxes; ++i)
-                    mq->bindValue(b + 8 + static_cast<int>(i), m.wrench.v[i]);
-                mq->bindValue(b + 14, static_cast<qint64>(m.stateBefore.key()));
-                mq->bindValue(b + 15, m.eBefore);
-                mq->bindValue(b + 16, static_cast<qint64>(m.state.key()));
-                mq->bindValue(b + 17, m.e);
-                mq->bindValue(b + 18, static_cast<int>(m.outcome));
+                    mq->bindReal(b + 8 + static_cast<int>(i), m.wrench.v[i]);
+                mq->bindInteger(b + 14, static_cast<std::int64_t>(m.stateBefore.key()));
+                mq->bindReal(b + 15, m.eBefore);
+                mq->bindInteger(b + 16, static_cast<std::int64_t>(m.state.key()));
+                mq->bindReal(b + 17, m.e);
+                mq->bindInteger(b + 18, static_cast<int>(m.outcome));
                 codes.insert(m.move.code());
                 visited.insert(m.stateBefore.key());
                 visited.insert(m.state.key());
@@ -414,23 +429,20 @@ Expected<ExperienceStore::Persisted> ExperienceStore::persistAssembly(AssemblyRe
                     path);
             }
         }
-        if (auto ok
-            = upsertStates(s.upsertStates, visited, QVariant(static_cast<qint64>(out.assemblyId)), 1, path);
-            !ok)
+        if (auto ok = upsertStates(s.upsertStates, visited, out.assemblyId, 1, path); !ok)
             return ok;
         for (const int known : s.knownMoveCodes)
             codes.erase(known);
-        if (auto ok = insertMoveNames(s.insertMoveName, codes, path); !ok)
+        if (auto ok = insertMoveNames(*s.insertMoveName, codes, path); !ok)
             return ok;
 
         if (!example.empty()) {
-            auto seqId = nextId(s.nextSequenceId, path);
+            auto seqId = nextId(*s.nextSequenceId, path);
             if (!seqId)
                 return seqId.error();
             out.sequenceId = static_cast<std::uint32_t>(*seqId);
             out.sequenceSteps = example.size();
-            if (auto ok = insertSequence(s.insertSequence, s.insertSteps, out.sequenceId,
-                                         QVariant(static_cast<qint64>(out.assemblyId)),
+            if (auto ok = insertSequence(*s.insertSequence, s.insertSteps, out.sequenceId, out.assemblyId,
                                          QStringLiteral("assembly"), example, now, path);
                 !ok)
                 return ok;
@@ -601,15 +613,15 @@ Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportM
                     return makeError(sqlError(q, QStringLiteral("cannot replace the experience")), path);
             }
         }
-        auto first = nextId(s.nextSequenceId, path);
+        auto first = nextId(*s.nextSequenceId, path);
         if (!first)
             return first.error();
         auto id = static_cast<std::uint32_t>(*first);
         std::set<StateKey> states;
         std::set<int> codes;
         for (const ExampleSequence &seq : *read) {
-            if (auto ok = insertSequence(s.insertSequence, s.insertSteps, id++, QVariant(), origin, seq.steps,
-                                         now, path);
+            if (auto ok
+                = insertSequence(*s.insertSequence, s.insertSteps, id++, 0, origin, seq.steps, now, path);
                 !ok)
                 return ok;
             for (const auto &st : seq.steps) {
@@ -617,7 +629,7 @@ Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportM
                 codes.insert(st.move.code());
             }
         }
-        if (auto ok = upsertStates(s.upsertStates, states, QVariant(), 0, path); !ok)
+        if (auto ok = upsertStates(s.upsertStates, states, 0, 0, path); !ok)
             return ok;
         auto audit = access::AuditLog::append(
             db, session, QStringLiteral("experience.import"), path,
@@ -629,7 +641,7 @@ Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportM
                      mode == ImportMode::Replace ? QStringLiteral("replace") : QStringLiteral("append")));
         if (!audit)
             return audit.error();
-        return insertMoveNames(s.insertMoveName, codes, path);
+        return insertMoveNames(*s.insertMoveName, codes, path);
     });
     if (!result)
         return result.error();

@@ -24,9 +24,11 @@ namespace sc::core::storage {
  * the assembly in progress; only after the commit is the example added to the in-memory
  * ExperienceBase, so memory and file never disagree. load() rebuilds the base on start.
  *
- * Ids are assigned here (MAX(id) + 1 inside the transaction) rather than by the driver, so
- * the same SQL serves QPSQL. The store keeps prepared statements on @p database's connection:
- * use it on the thread that owns the Database and destroy it before the Database.
+ * Ids are assigned here (MAX(id) + 1 inside the transaction) rather than by the driver, and the
+ * SQL is plain enough for any SQL database. The rows of an assembly are written through
+ * statements prepared on the SQLite handle under @p database's connection (SqliteStatement),
+ * which binds without Qt's per-value cost; reading goes through QSqlQuery. Use the store on the
+ * thread that owns the Database and destroy it before the Database.
  */
 class ExperienceStore
 {

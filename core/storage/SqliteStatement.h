@@ -1,0 +1,62 @@
+#pragma once
+
+#include "calibration/Expected.h"
+
+#include <QSqlDatabase>
+#include <QString>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace sc::core::storage {
+
+/**
+ * @brief One statement prepared straight on the SQLite handle under a Qt connection.
+ *
+ * For the rows every assembly writes: Qt 6.4's QSqlQuery builds a placeholder name and a
+ * QVariant for each value it binds, which cost more than SQLite's own work (persisting a
+ * 110-move assembly took 1.6 ms through QSqlQuery). The statement shares the connection, so it
+ * runs inside the connection's transactions and sees its busy timeout. Use it on the
+ * connection's thread and destroy it before the connection closes. Positions count from 0, as
+ * QSqlQuery's do.
+ */
+class SqliteStatement
+{
+public:
+    /// The sqlite3 handle under @p db, an open QSQLITE connection; nullptr for anything else.
+    static sqlite3 *handleOf(const QSqlDatabase &db);
+    /// Prepares @p sql on @p db; the error carries SQLite's message.
+    static calibration::Expected<std::unique_ptr<SqliteStatement>> prepare(sqlite3 *db, const QString &sql);
+
+    ~SqliteStatement();
+    SqliteStatement(const SqliteStatement &) = delete;
+    SqliteStatement &operator=(const SqliteStatement &) = delete;
+
+    void bindInteger(int index, std::int64_t value);
+    void bindReal(int index, double value);
+    void bindText(int index, const QString &value);
+    void bindNull(int index);
+    /// The number of positions the statement has.
+    int parameterCount() const;
+
+    /// Runs the statement to its end and clears the bindings; false on failure (error()).
+    bool exec();
+    /// Runs a query of one row and returns its first column; nothing on failure or no row.
+    std::optional<std::int64_t> queryInteger();
+    /// SQLite's message for the last failure.
+    QString error() const { return m_error; }
+
+private:
+    SqliteStatement(sqlite3 *db, sqlite3_stmt *statement);
+    void fail();
+
+    sqlite3 *m_db;
+    sqlite3_stmt *m_statement;
+    QString m_error;
+};
+
+} // namespace sc::core::storage
