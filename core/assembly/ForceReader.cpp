@@ -25,9 +25,11 @@ calibration::Expected<calibration::Wrench> ForceReader::tare(int samples, double
             return s.error();
         m_last = *s;
         // The residual: what is left of the unloaded reading once the payload is modelled.
-        const calibration::Wrench w = m_payload.compensate(m_chain.wrenchFromCounts(s->counts), thetaRad);
+        const Rotation &r = rotationAt(thetaRad);
+        const calibration::Wrench w
+            = m_payload.compensate(m_chain.wrenchFromCounts(s->counts), r.sensorToBase);
         sum = sum + w;
-        publish(*s, toBase(w - m_bias, thetaRad));
+        publish(*s, toBase(w - m_bias, r));
     }
     for (double &v : sum.v)
         v /= n;
@@ -35,10 +37,29 @@ calibration::Expected<calibration::Wrench> ForceReader::tare(int samples, double
     return m_bias;
 }
 
+const ForceReader::Rotation &ForceReader::rotationAt(double thetaRad)
+{
+    if (thetaRad != m_rotation.thetaRad) {
+        m_rotation.thetaRad = thetaRad;
+        m_rotation.cos = std::cos(thetaRad);
+        m_rotation.sin = std::sin(thetaRad);
+        m_rotation.sensorToBase = live::PayloadCompensation::scaraOrientation(thetaRad);
+    }
+    return m_rotation;
+}
+
 calibration::Wrench ForceReader::toBase(const calibration::Wrench &s, double thetaRad)
 {
-    const double c = std::cos(thetaRad);
-    const double sn = std::sin(thetaRad);
+    Rotation r;
+    r.cos = std::cos(thetaRad);
+    r.sin = std::sin(thetaRad);
+    return toBase(s, r);
+}
+
+calibration::Wrench ForceReader::toBase(const calibration::Wrench &s, const Rotation &r)
+{
+    const double c = r.cos;
+    const double sn = r.sin;
     calibration::Wrench b = s;
     b[0] = c * s[0] - sn * s[1];
     b[1] = sn * s[0] + c * s[1];
@@ -53,8 +74,9 @@ calibration::Expected<calibration::Wrench> ForceReader::read(double thetaRad)
     if (!s)
         return s.error();
     m_last = *s;
+    const Rotation &r = rotationAt(thetaRad);
     const calibration::Wrench w
-        = toBase(m_payload.compensate(m_chain.wrenchFromCounts(s->counts), thetaRad) - m_bias, thetaRad);
+        = toBase(m_payload.compensate(m_chain.wrenchFromCounts(s->counts), r.sensorToBase) - m_bias, r);
     publish(*s, w);
     return w;
 }

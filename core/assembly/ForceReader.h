@@ -6,6 +6,11 @@
 #include "core/cell/SensorLink.h"
 #include "core/live/PayloadCompensation.h"
 
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+
 namespace sc::core::live {
 class WrenchBuffer;
 }
@@ -57,6 +62,17 @@ public:
     static calibration::Wrench toBase(const calibration::Wrench &s, double thetaRad);
 
 private:
+    /// The sensor's rotation at @p thetaRad, kept while θ stays: a guarded move reads at one θ
+    /// for every step, and the sines were 3 % of a campaign.
+    struct Rotation
+    {
+        double thetaRad = std::numeric_limits<double>::quiet_NaN();
+        double cos = 1.0;
+        double sin = 0.0;
+        Eigen::Matrix3d sensorToBase = Eigen::Matrix3d::Identity();
+    };
+    const Rotation &rotationAt(double thetaRad);
+    static calibration::Wrench toBase(const calibration::Wrench &s, const Rotation &r);
     void publish(const cell::RawSample &s, const calibration::Wrench &w);
 
     cell::SensorLink &m_link;
@@ -68,6 +84,7 @@ private:
     double m_clockS = 0.0;
     std::int64_t m_firstNs = 0;
     double m_sampleClockS;
+    Rotation m_rotation;
 };
 
 } // namespace sc::core::assembly

@@ -110,7 +110,8 @@ private Q_SLOTS:
         QVERIFY(reader.tare(16, 0.0).hasValue());
         compareWrench(reader.bias(), m_offset, "the residual bias");
 
-        for (const double thetaDeg : {0.0, 90.0}) {
+        // Back and forth: the reader keeps the rotation of the last θ, and must notice each change.
+        for (const double thetaDeg : {0.0, 90.0, 90.0, 0.0, -45.0, 90.0}) {
             const double theta = thetaDeg * std::numbers::pi / 180.0;
             const auto orientation = core::live::PayloadCompensation::scaraOrientation(theta);
             // The sensor turns with joint 4: it sees the base-frame contact turned back by θ.
@@ -118,7 +119,7 @@ private Q_SLOTS:
             link.setWrench(m_offset + payload->payloadWrench(orientation) + contactInSensor);
             auto read = reader.read(theta);
             QVERIFY(read.hasValue());
-            compareWrench(*read, contact, thetaDeg == 0.0 ? "θ = 0" : "θ = 90°");
+            compareWrench(*read, contact, qPrintable(QStringLiteral("θ = %1°").arg(thetaDeg)));
         }
 
         // Without the compensation (nor a tare), the same reading is not the contact alone.
