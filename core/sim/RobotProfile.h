@@ -12,7 +12,8 @@ using calibration::Expected;
  * @brief The simulated Adept SCARA (thesis App. F, Table XII) and its move-time model, SI.
  *
  * Table XII gives the X/Y resolution (0.00036 in), repeatability (0.001 in, taken as 3σ of a
- * per-move Gaussian error) and accuracy (±0.003 in, a constant offset per cell drawn from the
+ * per-move Gaussian error: one draw per command, and a guarded move's path runs from the last
+ * command's error to its own) and accuracy (±0.003 in, a constant offset per cell drawn from the
  * seed within ±accuracy per axis), the reach (9.8 to 21.5 in), the Z stroke (8 in) and the joint-4
  * rotation (554°, i.e. ±277°). It gives nothing for Z and θ errors: Z uses the X/Y figures and θ
  * a resolution of 0.005° and a repeatability of 0.01° (assumptions). The base frame has its Z = 0

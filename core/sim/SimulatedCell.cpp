@@ -70,7 +70,8 @@ SimulatedCell::SimulatedCell(const SimulatedCellConfig &config, ContactSolver so
         m_biasZ = m_robotRng.uniform(-config.robot.accuracyM, config.robot.accuracyM);
     }
     m_partErrors = m_errors.errorsFor(0);
-    applyPose(config.robot.homePose);
+    m_error = drawRepeatability();
+    applyPose(config.robot.homePose, m_error);
 }
 
 void SimulatedCell::loadPart(std::uint64_t index)
@@ -97,7 +98,8 @@ Expected<cell::Pose> SimulatedCell::moveTo(const cell::Pose &target)
         return ok.error();
     ++m_commands;
     m_clockS += m_config.robot.secondsPerMove;
-    applyPose(target);
+    m_error = drawRepeatability();
+    applyPose(target, m_error);
     return m_reported;
 }
 
@@ -117,10 +119,17 @@ Expected<cell::GuardedMoveResult> SimulatedCell::guardedMoveTo(const cell::Pose 
     const int steps = static_cast<int>(std::ceil(n - 1e-9));
     cell::GuardedMoveResult result;
     result.reached = a;
+    // One command, one repeatability error: the path runs from where the last command left the
+    // robot's error to this command's, not through a fresh error at every sensor step.
+    const cell::Pose from = m_error;
+    const cell::Pose to = drawRepeatability();
     for (int k = 1; k <= steps; ++k) {
         const double t = static_cast<double>(k) / steps;
+        m_error = {from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.z + t * (to.z - from.z),
+                   from.theta + t * (to.theta - from.theta)};
         applyPose({a.x + t * (target.x - a.x), a.y + t * (target.y - a.y), a.z + t * (target.z - a.z),
-                   a.theta + t * (target.theta - a.theta)});
+                   a.theta + t * (target.theta - a.theta)},
+                  m_error);
         m_clockS += m_config.robot.secondsPerGuardedStep;
         result.reached = m_reported;
         result.steps = k;
@@ -151,7 +160,21 @@ void SimulatedCell::resetPcd()
     update();
 }
 
-void SimulatedCell::applyPose(const cell::Pose &commanded)
+cell::Pose SimulatedCell::drawRepeatability()
+{
+    const RobotProfile &r = m_config.robot;
+    if (!r.errorsEnabled)
+        return {0.0, 0.0, 0.0, 0.0};
+    // Table XII repeatability taken as 3σ of a per-move error.
+    cell::Pose e;
+    e.x = r.repeatabilityM / 3.0 * m_robotRng.gaussian();
+    e.y = r.repeatabilityM / 3.0 * m_robotRng.gaussian();
+    e.z = r.repeatabilityM / 3.0 * m_robotRng.gaussian();
+    e.theta = r.thetaRepeatabilityRad / 3.0 * m_robotRng.gaussian();
+    return e;
+}
+
+void SimulatedCell::applyPose(const cell::Pose &commanded, const cell::Pose &error)
 {
     const RobotProfile &r = m_config.robot;
     const cell::Pose previous = m_reported;
@@ -159,11 +182,10 @@ void SimulatedCell::applyPose(const cell::Pose &commanded)
                   quantise(commanded.z, r.resolutionM), quantise(commanded.theta, r.thetaResolutionRad)};
     cell::Pose actual = m_reported;
     if (r.errorsEnabled) {
-        // Table XII repeatability taken as 3σ of a per-move error.
-        actual.x += m_biasX + r.repeatabilityM / 3.0 * m_robotRng.gaussian();
-        actual.y += m_biasY + r.repeatabilityM / 3.0 * m_robotRng.gaussian();
-        actual.z += m_biasZ + r.repeatabilityM / 3.0 * m_robotRng.gaussian();
-        actual.theta += r.thetaRepeatabilityRad / 3.0 * m_robotRng.gaussian();
+        actual.x += m_biasX + error.x;
+        actual.y += m_biasY + error.y;
+        actual.z += m_biasZ + error.z;
+        actual.theta += error.theta;
     }
     // Friction follows the direction of the commanded motion (not of the repeatability jitter);
     // a pure rotation keeps the last direction.

@@ -103,7 +103,9 @@ public:
 private:
     SimulatedCell(const SimulatedCellConfig &config, ContactSolver solver, calibration::SensorChain chain,
                   PartErrorGenerator errors);
-    void applyPose(const cell::Pose &commanded);
+    /// The repeatability error of the next command (Table XII, 3σ), zero without robot errors.
+    cell::Pose drawRepeatability();
+    void applyPose(const cell::Pose &commanded, const cell::Pose &error);
     void update();
 
     SimulatedCellConfig m_config;
@@ -117,6 +119,7 @@ private:
     PartErrors m_partErrors;
     cell::Pose m_reported;
     cell::Pose m_actual;
+    cell::Pose m_error {0.0, 0.0, 0.0, 0.0}; ///< repeatability error where the robot stands
     double m_motion[3] = {0.0, 0.0, -1.0};
     bool m_gripperClosed = true;
     bool m_dislocated = false;

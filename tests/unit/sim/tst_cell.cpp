@@ -90,6 +90,52 @@ private Q_SLOTS:
         QVERIFY(std::abs(a.y - p->y) <= lim);
     }
 
+    void repeatabilityIsOneErrorPerCommand()
+    {
+        // Table XII's repeatability is the scatter of the poses commands reach: a fresh error for
+        // every command, and a continuous path between them, not a new error at every step a
+        // guarded move reads the sensor at.
+        auto c = cell();
+        const auto &robot = c->config().robot;
+        QVERIFY(robot.errorsEnabled);
+        const double sigma = robot.repeatabilityM / 3.0;
+        const double hx = robot.holeX;
+        auto errorX = [&] { return c->actualPose().x - c->reportedPose().x - c->robotBiasX(); };
+
+        QVERIFY(c->moveTo({hx, 0.0, 20e-3, 0.0}).hasValue());
+        double last = errorX();
+        double largestStepChange = 0.0;
+        int steps = 0;
+        auto g = c->guardedMoveTo({hx, 0.0, 10e-3, 0.0}, 0.1e-3, 0.01, [&](const Pose &) {
+            const double e = errorX();
+            largestStepChange = std::max(largestStepChange, std::abs(e - last));
+            last = e;
+            ++steps;
+            return false;
+        });
+        QVERIFY(g.hasValue() && !g->stopped);
+        QCOMPARE(steps, 100);
+        // From one command's error to the next in 100 steps: a hundredth of at most ~12σ a step.
+        QVERIFY2(largestStepChange < 0.15 * sigma, qPrintable(QString::number(largestStepChange / sigma)));
+
+        // Commands to one pose: errors with the table's spread, uncorrelated from one to the next.
+        double sum = 0.0, sumSq = 0.0, lagged = 0.0, previous = 0.0;
+        const int n = 2000;
+        for (int i = 0; i < n; ++i) {
+            QVERIFY(c->moveTo({hx + (i % 2 ? 1e-3 : 0.0), 0.0, 20e-3, 0.0}).hasValue());
+            const double e = errorX();
+            sum += e;
+            sumSq += e * e;
+            lagged += e * previous;
+            previous = e;
+        }
+        const double mean = sum / n;
+        const double sd = std::sqrt(sumSq / n - mean * mean);
+        QVERIFY2(sd > 0.9 * sigma && sd < 1.1 * sigma, qPrintable(QString::number(sd / sigma)));
+        QVERIFY(std::abs(mean) < 4.0 * sigma / std::sqrt(double(n)));
+        QVERIFY(std::abs(lagged / n) < 0.1 * sigma * sigma);
+    }
+
     void jointLimitsRefuseMoves_data()
     {
         QTest::addColumn<double>("x");
