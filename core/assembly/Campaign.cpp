@@ -52,7 +52,7 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
         return ok.error();
     ForceReader forces(sensor, cell->chain());
     AssemblyController controller(robot, forces, options.profile, AssemblyGeometry::of(config));
-    const OracleMoves::Capture capture = OracleMoves::measureCapture(config);
+    const OracleMoves::Capture capture = OracleMoves::measureCapture(config, options.profile.fz.lower);
 
     learning::ExperienceBase base;
     std::unordered_set<learning::StateKey> visited;

@@ -18,12 +18,14 @@ OracleMoves::Capture OracleMoves::geometricCapture(const sim::PartProfile &part)
     c.angleRad = part.isSpline()
         ? (2.0 * part.toothChamferWidthM + 0.5 * part.diametralClearanceM) / part.toothMeanRadiusM()
         : std::numeric_limits<double>::infinity();
+    c.pushAngleRad = c.angleRad; // the chamfers bound any push
     return c;
 }
 
-OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config)
+OracleMoves::Capture OracleMoves::measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN)
 {
     Capture c = geometricCapture(config.part);
+    c.pushAngleRad = pushPhaseCapture(config, pushLimitN);
     sim::SimulatedCellConfig ideal = config;
     ideal.robot.errorsEnabled = false;
     ideal.sensorNoise = false;
@@ -175,6 +177,8 @@ OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const s
     const double ex = errors.dx - robot.biasX;
     const double ey = errors.dy - robot.biasY;
     const double radius = capture.radiusM + std::hypot(robot.repeatabilityM, robot.repeatabilityM);
+    // Only a shaft inside the measured radius is pushed from the approach's own state.
+    const bool pushedFromTheApproach = std::hypot(ex, ey) <= capture.radiusM;
     if (std::hypot(ex, ey) > radius) {
         const int reach = static_cast<int>(std::ceil((std::hypot(ex, ey) + radius) / inc)) + 1;
         int best = std::numeric_limits<int>::max();
@@ -192,7 +196,9 @@ OracleMoves::Breakdown OracleMoves::count(const sim::PartErrors &errors, const s
     if (part.isSpline()) {
         const double pitch = part.splinePitchRad();
         double p = std::remainder(errors.phase, pitch); // −pitch/2 … pitch/2
-        const double captureAngle = capture.angleRad + robot.thetaRepeatabilityRad;
+        const double captureAngle = (pushedFromTheApproach ? capture.pushAngleRad
+                                                           : std::max(capture.angleRad, capture.pushAngleRad))
+            + robot.thetaRepeatabilityRad;
         if (std::abs(p) > captureAngle) {
             // One command turns up to Move::kMaxSteps increments: the rotation searches jump
             // that far (to the other side of the limit), so the oracle may too.

@@ -27,14 +27,19 @@ struct AssemblyGeometry;
  * It is wider than the geometric one (Eq. 5.2's W = the sum of the chamfer widths plus half the
  * clearance) because the PCD tilts under the entry-chamfer load and carries the tip further in;
  * counting with W let plain shafts succeed in fewer moves than the "limit". The phase capture
- * angle is the tooth chamfers' (their width over the mean tooth radius, plus half the
- * clearance: 4.60° for the default spline), which is the contact model's own bound: beyond it the
- * tooth ends rest on the tooth ends whatever the load, and no push turns the shaft into mesh. A
- * push straight down from the approach height meshes less (pushPhaseCapture: 3.53° at the −30 N
- * threshold), because the chamfers turn the shaft only as far as the PCD's torsion spring gives;
- * but what a push meshes depends on the PCD's state when it starts. Counted with 3.53°, one
- * assembly of seed 1's 39,000-assembly campaign used fewer moves than its count: a lateral step
- * into the hole's entry, then one push that meshed 4.598° (part 29,122).
+ * angle depends on what comes before the insertion:
+ * - After a lateral move, the tooth chamfers' angle (their width over the mean tooth radius,
+ *   plus half the clearance: 4.60° for the default spline). That is the contact model's own
+ *   bound: beyond it the tooth ends rest on the tooth ends whatever the load. A lateral step can
+ *   leave the PCD in a state from which a push meshes nearly that much: seed 1's part 29,122
+ *   (1.29 mm off, 4.598°) went in with approach, one step and one push.
+ * - With no lateral move, what a push straight down from the approach meshes before the
+ *   compressive Fz threshold (pushPhaseCapture: 3.53° at −30 N), because the chamfers turn the
+ *   shaft only as far as the PCD's torsion spring gives. Off the axis a push meshes less (3.48° at
+ *   0.9-1.1 mm); over three 39,000-assembly campaigns the widest phase error that approach and
+ *   one push meshed was 3.47°. A controller that knew a 4° error on the axis would turn first.
+ * - A shaft outside the measured radius that a lucky move lands inside (below) counts with the
+ *   chamfers' angle: its push starts from whatever state the landing left.
  *
  * The shaft's offset from the hole is the part's error less the robot's constant accuracy
  * offset (the tool is really where the robot puts it, Table XII), and the capture regions are
@@ -67,18 +72,20 @@ public:
     struct Capture
     {
         double radiusM = 0.0; ///< lateral offset of the shaft axis from the hole axis
-        double angleRad = 0.0; ///< spline phase error (infinite for a plain shaft)
+        double angleRad = 0.0; ///< spline phase error after a lateral move (infinite for a plain shaft)
+        double pushAngleRad = 0.0; ///< spline phase error a push meshes with no lateral move before it
     };
 
     /// @brief The capture regions of @p config's parts and PCD: the radius measured with an ideal
     /// robot (no errors, no noise) by the approach's guarded descents to 2 mm below the top face,
-    /// bisected to 1 µm; the phase angle the tooth chamfers' (geometricCapture).
-    static Capture measureCapture(const sim::SimulatedCellConfig &config);
+    /// bisected to 1 µm; the phase angle the tooth chamfers' (geometricCapture); the push angle
+    /// pushPhaseCapture() at @p pushLimitN (the profile's compressive Fz threshold, N, negative).
+    static Capture measureCapture(const sim::SimulatedCellConfig &config, double pushLimitN);
     /// @brief The largest phase error that a push straight down at the hole's axis, from the
     /// approach height, meshes before it reaches @p pushLimitN (the profile's compressive Fz
-    /// threshold, N, negative), with an ideal robot; bisected to 0.001°. Not the count's angle
-    /// (a push from another PCD state can mesh more): it tells how much of the chamfers a push
-    /// alone uses. Infinite for a plain shaft.
+    /// threshold, N, negative), with an ideal robot; bisected to 0.001°. The count's angle when
+    /// no lateral move comes before the insertion (a push from another PCD state can mesh more).
+    /// Infinite for a plain shaft.
     static double pushPhaseCapture(const sim::SimulatedCellConfig &config, double pushLimitN);
     /// @brief The geometric capture regions (the chamfers alone), a lower bound of the measured ones.
     static Capture geometricCapture(const sim::PartProfile &part);

@@ -117,7 +117,7 @@ void CellWorker::connectCell(const CellSettings &settings)
             return;
         }
         m_simCell = std::move(*cell);
-        m_capture = assembly::OracleMoves::measureCapture(m_simCell->config());
+        m_capture = assembly::OracleMoves::measureCapture(m_simCell->config(), m_profile.fz.lower);
         m_robot = std::make_unique<sim::SimulatedRobotLink>(m_simCell);
         m_sensor = std::make_unique<sim::SimulatedSensorLink>(m_simCell);
     } else {
@@ -513,7 +513,10 @@ void CellWorker::setProfile(const learning::TuningProfile &profile)
                                  .arg(m_profile.version));
         return;
     }
+    const bool pushLimitChanged = profile.fz.lower != m_profile.fz.lower;
     m_profile = profile;
+    if (m_simCell && pushLimitChanged) // how far a push meshes depends on where it stops
+        m_capture = assembly::OracleMoves::measureCapture(m_simCell->config(), m_profile.fz.lower);
     if (m_robot && m_forces)
         buildController();
 }

@@ -3,6 +3,7 @@
 #include "core/assembly/AssemblyController.h"
 #include "core/assembly/FixedStrategy.h"
 #include "core/assembly/LearnedStrategy.h"
+#include "core/assembly/OracleMoves.h"
 #include "core/device/CancelToken.h"
 #include "core/learning/ExampleSequence.h"
 #include "core/learning/ExperienceBase.h"
@@ -300,6 +301,46 @@ private Q_SLOTS:
         const double rangeNm = 34.0 * 4.4482216152605 * 0.0254 * (5.0 * kDeg);
         for (const auto &m : rec.moves)
             QVERIFY2(std::abs(m.wrench.mz()) < rangeNm, qPrintable(trace));
+    }
+
+    void noPushAloneMeshesBeyondThePushAngle_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("phaseDeg");
+        QTest::addColumn<bool>("learned");
+        // Inside the lateral capture, between what a push from the approach meshes (3.53°) and
+        // the tooth chamfers (4.60°): the count says a turn is needed, and no strategy does it
+        // with approach and push alone.
+        QTest::newRow("centred, +3.6°, learned") << 0.0 << 3.6 << true;
+        QTest::newRow("centred, -4.0°, learned") << 0.0 << -4.0 << true;
+        QTest::newRow("0.6 mm off, +4.3°, learned") << 0.6 << 4.3 << true;
+        QTest::newRow("1.0 mm off, -4.55°, learned") << -1.0 << -4.55 << true;
+        QTest::newRow("centred, +3.6°, fixed") << 0.0 << 3.6 << false;
+        QTest::newRow("0.6 mm off, -4.3°, fixed") << 0.6 << -4.3 << false;
+    }
+    void noPushAloneMeshesBeyondThePushAngle()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, phaseDeg);
+        QFETCH(bool, learned);
+        Rig rig(errors(dxMm, 0, phaseDeg), true);
+        const auto capture = assembly::OracleMoves::measureCapture(rig.cell->config(), rig.profile.fz.lower);
+        const auto count = assembly::OracleMoves::count(*rig.cell, rig.profile, capture);
+        QCOMPARE(count.lateral, 0);
+        QCOMPARE(count.rotation, 1);
+        learning::ExperienceBase base; // one unrelated example: no random start move
+        learning::State elsewhere;
+        elsewhere.phase = TaskPhase::Insertion;
+        elsewhere.levels = {0, 0, -1, 0, 0, 5};
+        base.addSequence({{elsewhere.key(), learning::Move(MoveKind::GuardedInsert), 1.0}});
+        assembly::LearnedStrategy learnedStrategy(rig.profile, base, 1);
+        assembly::FixedStrategy fixedStrategy(rig.profile);
+        assembly::AssemblyStrategy &strategy
+            = learned ? static_cast<assembly::AssemblyStrategy &>(learnedStrategy) : fixedStrategy;
+        const auto rec = rig.controller->run(strategy, 0);
+        const QString trace = traceOf(rec);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
+        QVERIFY2(static_cast<int>(rec.moves.size()) >= count.total(), qPrintable(trace));
     }
 
     void aTurnThatLetsTheTeethBiteCarriedTheTask_data()

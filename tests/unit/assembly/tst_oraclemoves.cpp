@@ -103,8 +103,9 @@ private Q_SLOTS:
         QFETCH(QString, part);
         const auto config = configFor(part);
         const auto geometric = OracleMoves::geometricCapture(config.part);
-        const auto measured = OracleMoves::measureCapture(config);
+        const auto measured = OracleMoves::measureCapture(config, -30.0);
         const double pushAngle = OracleMoves::pushPhaseCapture(config, -30.0);
+        QCOMPARE(measured.pushAngleRad, pushAngle);
         qInfo("%s: capture radius %.4f mm (chamfers %.4f mm), angle %.3f° (a push alone %.3f°)",
               qPrintable(part), measured.radiusM / kMm, geometric.radiusM / kMm, measured.angleRad / kDeg,
               pushAngle / kDeg);
@@ -118,7 +119,7 @@ private Q_SLOTS:
             QVERIFY(std::isinf(pushAngle));
             return;
         }
-        // The count's angle is the tooth chamfers' own.
+        // After a lateral move the count's angle is the tooth chamfers' own.
         QCOMPARE(measured.angleRad, geometric.angleRad);
         // A push alone: the PCD's torsion spring lets the tooth chamfers turn the shaft only part
         // of their width before the push reaches the threshold; both signs, either side of the edge.
@@ -186,7 +187,8 @@ private Q_SLOTS:
 
     void count_data()
     {
-        // Capture 1 mm and 4°; increments 0.5 mm and 1° (15 per command); search sizes 1, 2.
+        // Capture 1 mm, 4° (3° for a push from the approach); increments 0.5 mm and 1° (15 per
+        // command); search sizes 1, 2.
         QTest::addColumn<double>("dxMm");
         QTest::addColumn<double>("dyMm");
         QTest::addColumn<double>("phaseDeg");
@@ -195,7 +197,12 @@ private Q_SLOTS:
         QTest::addColumn<int>("lateral");
         QTest::addColumn<int>("rotation");
         QTest::newRow("centred") << 0.0 << 0.0 << 0.0 << 0.0 << 0.0 << 0 << 0;
-        QTest::newRow("inside the capture") << 0.7 << 0.7 << 3.9 << 0.0 << 0.0 << 0 << 0;
+        QTest::newRow("inside the capture") << 0.7 << 0.7 << 2.9 << 0.0 << 0.0 << 0 << 0;
+        // 3°-4°: a push from the approach does not mesh it, a push after a lateral move may.
+        QTest::newRow("beyond a push's angle") << 0.7 << 0.7 << 3.5 << 0.0 << 0.0 << 0 << 1;
+        QTest::newRow("beyond a push's angle, after a step") << 1.3 << 0.0 << 3.9 << 0.0 << 0.0 << 1 << 0;
+        QTest::newRow("beyond a push's angle, a lucky landing")
+            << 1.02 << 0.0 << 3.9 << 0.0 << 0.0254 << 0 << 0;
         QTest::newRow("one increment out") << 1.3 << 0.0 << 0.0 << 0.0 << 0.0 << 1 << 0;
         QTest::newRow("two increments in one move") << 1.9 << 0.0 << 0.0 << 0.0 << 0.0 << 1 << 0;
         QTest::newRow("both axes") << 1.3 << -1.3 << 0.0 << 0.0 << 0.0 << 2 << 0;
@@ -222,7 +229,7 @@ private Q_SLOTS:
         OracleMoves::Robot robot;
         robot.biasX = biasXMm * kMm;
         robot.repeatabilityM = repeatMm * kMm;
-        const OracleMoves::Capture capture {1.0 * kMm, 4.0 * kDeg};
+        const OracleMoves::Capture capture {1.0 * kMm, 4.0 * kDeg, 3.0 * kDeg};
         const auto b = OracleMoves::count(e, sim::PartProfile::spline(), {}, robot, capture);
         QCOMPARE(b.lateral, lateral);
         QCOMPARE(b.rotation, rotation);
