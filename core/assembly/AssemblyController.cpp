@@ -79,6 +79,19 @@ Observation AssemblyController::observationOf(const calibration::Wrench &w, cons
     o.heldUpM = std::max(0.0, -w.fz()) / m_geometry.pcdAxialStiffness;
     o.thresholdCrossed = thresholdCrossed(w);
     o.splined = m_geometry.splined;
+    if (m_geometry.splined && o.compressed) {
+        // Where the tip is: commanded depth less what the axial spring gives. The bands sit in the
+        // gaps of what the approach ends at (seeds 1-48, assemblies 20-199): on the face within
+        // ±0.12 mm of it, on the tooth ends 0.37-0.60 mm down (0.5 mm), on the tooth chamfers
+        // 0.60-0.80 mm, meshing 0.8 mm and more.
+        const double tip = o.depthM - o.heldUpM;
+        const double ends = m_geometry.toothEndsDepthM;
+        const double chamfer = m_geometry.toothChamferDepthM;
+        o.tipRest = tip < ends - 0.5 * chamfer ? Observation::TipRest::Face
+            : tip < ends + 0.25 * chamfer      ? Observation::TipRest::ToothEnds
+            : tip < ends + 0.75 * chamfer      ? Observation::TipRest::ToothChamfers
+                                               : Observation::TipRest::Deeper;
+    }
     return o;
 }
 

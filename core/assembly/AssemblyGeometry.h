@@ -24,6 +24,12 @@ struct AssemblyGeometry
     double pcdAxialStiffness = 84.0 * 4.4482216152605 / 0.0254;
     /// A splined pair: the phase has to be found (a plain shaft turns for nothing).
     bool splined = true;
+    /// Tip depth of the hole's tooth ends: the bottom of its entry chamfer (0.5 mm × 45°, our
+    /// assumption in PartProfile), where a shaft at the wrong phase rests on them.
+    double toothEndsDepthM = 0.5e-3;
+    /// Depth of the tooth-end chamfers (0.4 mm × 45°, PartProfile), down which the teeth slide
+    /// into mesh when the phase is within their reach.
+    double toothChamferDepthM = 0.4e-3;
 
     /// @brief The geometry of the simulated cell @p config (nominal values only).
     static AssemblyGeometry of(const sim::SimulatedCellConfig &config);

@@ -36,6 +36,14 @@ constexpr double kHeldTipNPerM = 2000.0;
 /// seeds 1-16 (before the ease-off): none 1.72, one 1.45, two 1.40, three 1.46, four 1.60 moves per oracle
 /// move (spline).
 constexpr int kFaceSteps = 2;
+/// Rotation increments of the turn made when the approach leaves the teeth part way down the tooth
+/// chamfers with the torsion spring wound: a push from there meshes up to 3.5° (OracleMoves'
+/// push angle), the chamfers reach 4.6°, so two 1° increments (§7.3.1) leave 2.6° at most.
+constexpr int kChamferTurnSteps = 2;
+/// Mz level from which a push has wound the PCD's torsion spring well into its range: 0.14 N·m, 2.1°
+/// of its 5° (34 lb·in/rad, Table IV); the guard stops a push at 70 %. The approach leaves teeth on
+/// the chamfers at levels 1-2.
+constexpr int kWoundLevel = 4;
 
 learning::TaskPhase phase(const Observation &o)
 {
@@ -102,6 +110,8 @@ void LearnedStrategy::beginAssembly(int)
     m_afterEase.reset();
     m_easing = false;
     m_pushSpent = false;
+    m_chamferTurned = false;
+    m_pushAfterTurn = false;
 }
 
 void LearnedStrategy::restarted()
@@ -111,6 +121,7 @@ void LearnedStrategy::restarted()
     m_afterEase.reset(); // chosen for a contact the restart has left
     m_faceContinue = false;
     m_pushSpent = false;
+    m_pushAfterTurn = false;
 }
 
 bool LearnedStrategy::failedIn(learning::StateKey state, const Move &move) const
@@ -211,10 +222,39 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
             return m_profile.corrective.forReading(m_faceAxis, m_faceSign);
         }
     }
+    using TipRest = Observation::TipRest;
+    if (m_pushAfterTurn) {
+        // The turn brought the phase within a push's reach: push, rather than read the teeth's
+        // quiet state as teeth on teeth and probe away from it.
+        m_pushAfterTurn = false;
+        if (phase == learning::TaskPhase::FineMotion && !now.thresholdCrossed)
+            return Move(MoveKind::GuardedInsert);
+    }
+    // The teeth part way down the tooth chamfers, the torsion spring wound (the approach stopped
+    // there, 0.03-0.07 N·m), or a push that wound it towards the guard's stop: the phase is nearly
+    // right and Mz says which way. A push from there winds the spring to its stop and no further
+    // (3.5-4.6° of phase error; seeds 1-48: approach, push, turn, push); turning first gives approach,
+    // turn, push. Once an assembly.
+    const bool chamfersWound = now.tipRest == TipRest::ToothChamfers && now.state.level(5) != 0
+        && m_probes == 0 && m_faceSteps == 0;
+    const bool woundToTheStop = (now.tipRest == TipRest::ToothChamfers || now.tipRest == TipRest::Deeper)
+        && now.state.magnitude(5) >= kWoundLevel;
+    if (now.splined && phase == learning::TaskPhase::FineMotion && now.compressed && !m_chamferTurned
+        && (chamfersWound || woundToTheStop)) {
+        m_chamferTurned = true;
+        m_pushAfterTurn = true;
+        return Move(m_profile.corrective.forReading(5, now.state.level(5)).kind,
+                    std::min(kChamferTurnSteps, Move::kMaxSteps));
+    }
+    // Resting on the tooth ends (the entry chamfer's depth): over the hole, the teeth on the teeth.
+    // Whatever moment the offset in the entry gives, no step sideways helps; the phase does. (Read
+    // at the approach's end only, three 39,000-assembly campaigns had 13 aborts and 1.22 moves per
+    // oracle move, against 9 and 1.20 read at every move.)
+    const bool onToothEnds = now.splined && now.tipRest == TipRest::ToothEnds;
     const bool momentOnly = now.state.level(0) == 0 && now.state.level(1) == 0
         && (now.state.level(3) != 0 || now.state.level(4) != 0);
     if (phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0 && momentOnly
-        && lateralLevel() < kMissedHoleLevel && m_probes == 0 && m_faceSteps < kFaceSteps) {
+        && !onToothEnds && lateralLevel() < kMissedHoleLevel && m_probes == 0 && m_faceSteps < kFaceSteps) {
         // Held up by a moment with no lateral force: one contact off the shaft's axis, on the
         // hole's face beside the chamfer. Over the last 50 of seeds 1-16, two in three such
         // contacts of a splined shaft were a hole missed sideways, not teeth on teeth; the phase
@@ -231,7 +271,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         return m_profile.corrective.forReading(m_faceAxis, m_faceSign);
     }
     if (now.splined && phase == learning::TaskPhase::FineMotion && now.compressed && now.state.level(5) == 0
-        && lateralLevel() < kMissedHoleLevel && m_probes < 2) {
+        && (lateralLevel() < kMissedHoleLevel || onToothEnds) && m_probes < 2) {
         // Teeth resting on teeth: no force says which way to turn (no Mz), and the side loads are
         // too small to mean a missed hole. Probe near both ends of the permitted rotation first:
         // with the tooth-chamfer capture (±4.6° for the default spline) the two probes and the

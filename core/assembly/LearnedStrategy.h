@@ -97,6 +97,8 @@ private:
     std::optional<learning::Move> m_afterEase; ///< the move to make once eased off
     bool m_easing = false; ///< the move in progress eases off the contact
     bool m_pushSpent = false; ///< a push in fine motion did not ride down, and nothing has moved since
+    bool m_chamferTurned = false; ///< turned once against the Mz of teeth part way down the tooth chamfers
+    bool m_pushAfterTurn = false; ///< that turn was the last move: the push comes next
 
     struct Search
     {

@@ -12,6 +12,17 @@ namespace sc::core::assembly {
  */
 struct Observation
 {
+    /// Where the shaft's tip rests, from the commanded depth less the PCD's axial compression
+    /// (AssemblyGeometry's tooth ends and tooth chamfers); Unknown when nothing holds it up, or
+    /// for a plain shaft.
+    enum class TipRest {
+        Unknown,
+        Face, ///< on the hole's top face: the hole was missed sideways
+        ToothEnds, ///< at the bottom of the entry chamfer, the teeth on the tooth ends
+        ToothChamfers, ///< part way down the tooth chamfers: the phase is nearly right
+        Deeper, ///< further in
+    };
+
     learning::State state;
     double e = 0.0; ///< E = sqrt(Σ w(l)·l²), §6.7
     calibration::Wrench wrench; ///< tared, base axes (N, N·m)
@@ -24,6 +35,7 @@ struct Observation
     double heldUpM = 0.0;
     bool thresholdCrossed = false; ///< a force threshold of the profile is crossed (§7.3.1)
     bool splined = true; ///< the part has a spline phase to find (AssemblyGeometry::splined)
+    TipRest tipRest = TipRest::Unknown;
 };
 
 } // namespace sc::core::assembly

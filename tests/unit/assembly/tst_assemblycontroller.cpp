@@ -75,6 +75,48 @@ QString traceOf(const learning::AssemblyRecord &rec)
     return trace;
 }
 
+/// The learned strategy, keeping the observation it was given after the approach.
+class ApproachRecorder : public assembly::AssemblyStrategy
+{
+public:
+    ApproachRecorder(const learning::TuningProfile &profile, const learning::ExperienceBase &base)
+        : m_inner(profile, base, 1)
+    { }
+    QString name() const override { return m_inner.name(); }
+    void beginAssembly(int ordinal) override
+    {
+        m_afterApproach.reset();
+        m_inner.beginAssembly(ordinal);
+    }
+    void restarted() override { m_inner.restarted(); }
+    std::optional<learning::Move> nextMove(const assembly::Observation &now,
+                                           learning::TaskPhase phase) override
+    {
+        if (!m_afterApproach)
+            m_afterApproach = now;
+        return m_inner.nextMove(now, phase);
+    }
+    void moveDone(const assembly::Observation &before, const learning::Move &move,
+                  const assembly::Observation &after, learning::MoveOutcome outcome) override
+    {
+        m_inner.moveDone(before, move, after, outcome);
+    }
+    std::optional<assembly::Observation> m_afterApproach;
+
+private:
+    assembly::LearnedStrategy m_inner;
+};
+
+learning::ExperienceBase unrelatedExperience()
+{
+    learning::ExperienceBase base; // one unrelated example: no random start move
+    learning::State elsewhere;
+    elsewhere.phase = TaskPhase::Insertion;
+    elsewhere.levels = {0, 0, -1, 0, 0, 5};
+    base.addSequence({{elsewhere.key(), learning::Move(MoveKind::GuardedInsert), 1.0}});
+    return base;
+}
+
 /// Checks what every record of every assembly must satisfy.
 void checkRecords(const learning::AssemblyRecord &rec)
 {
@@ -230,42 +272,6 @@ private Q_SLOTS:
             QVERIFY2(rec.moves.size() <= std::size_t(maxMoves), qPrintable(trace));
     }
 
-    void faceStepsTheTipDoesNotFollowAreTakenBack_data()
-    {
-        QTest::addColumn<double>("dxMm");
-        QTest::addColumn<double>("dyMm");
-        QTest::addColumn<double>("phaseDeg");
-        // Inside the lateral capture, beyond the phase capture: the tip rests in the hole's entry
-        // with the teeth on the teeth, and the moment points away from the hole. Two face steps
-        // load the PCD's lateral spring instead of moving the tip; they are taken back and the
-        // phase is probed. (The first row is seed 1's part 153, which took 11 moves when the
-        // steps went on; before this rule these rows took 9-11.)
-        QTest::newRow("-0.53 +0.42, +6.9°") << -0.53 << 0.42 << 6.9;
-        QTest::newRow("-0.65 0, +7°") << -0.65 << 0.0 << 7.0;
-        QTest::newRow("-0.65 0, -7°") << -0.65 << 0.0 << -7.0;
-        QTest::newRow("+0.53 -0.53, +7°") << 0.53 << -0.53 << 7.0;
-        QTest::newRow("+0.53 -0.53, -7°") << 0.53 << -0.53 << -7.0;
-    }
-    void faceStepsTheTipDoesNotFollowAreTakenBack()
-    {
-        QFETCH(double, dxMm);
-        QFETCH(double, dyMm);
-        QFETCH(double, phaseDeg);
-        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
-        learning::ExperienceBase base;
-        assembly::LearnedStrategy strategy(rig.profile, base, 1);
-        const auto rec = rig.controller->run(strategy, 0);
-        const QString trace = traceOf(rec);
-        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
-        checkRecords(rec);
-        // approach, the two face steps, back, at most two probes, the insertion
-        QVERIFY2(rec.moves.size() >= 5 && rec.moves.size() <= 7, qPrintable(trace));
-        const learning::Move step = rec.moves[1].move;
-        QVERIFY2(step.isTranslation() && rec.moves[2].move == step, qPrintable(trace));
-        QVERIFY2(rec.moves[3].move == learning::Move(step.opposite().kind, 2), qPrintable(trace));
-        QVERIFY2(rec.moves[4].move.isRotation(), qPrintable(trace));
-    }
-
     void aPushOnTheToothChamfersMeshesWithoutATurn_data()
     {
         QTest::addColumn<double>("dxMm");
@@ -341,6 +347,103 @@ private Q_SLOTS:
         const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         QVERIFY2(static_cast<int>(rec.moves.size()) >= count.total(), qPrintable(trace));
+    }
+
+    void theApproachTellsWhereTheTipRests_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("phaseDeg");
+        QTest::addColumn<int>("rest");
+        using R = assembly::Observation::TipRest;
+        QTest::newRow("missed sideways: on the face") << 1.5 << 0.0 << int(R::Face);
+        QTest::newRow("teeth on teeth: the tooth ends") << 0.0 << -7.0 << int(R::ToothEnds);
+        QTest::newRow("off centre, teeth on teeth") << 0.7 << 8.0 << int(R::ToothEnds);
+        QTest::newRow("4.2°: on the tooth chamfers") << 0.0 << 4.2 << int(R::ToothChamfers);
+        QTest::newRow("off centre, -4.3°") << 0.5 << -4.3 << int(R::ToothChamfers);
+        // Within what the approach itself meshes: nothing holds the tip up, nothing to tell.
+        QTest::newRow("1°: in") << 0.3 << 1.0 << int(R::Unknown);
+    }
+    void theApproachTellsWhereTheTipRests()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, phaseDeg);
+        QFETCH(int, rest);
+        Rig rig(errors(dxMm, 0, phaseDeg), true);
+        const auto base = unrelatedExperience();
+        ApproachRecorder strategy(rig.profile, base);
+        const auto rec = rig.controller->run(strategy, 0);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + traceOf(rec)));
+        QVERIFY(strategy.m_afterApproach);
+        const auto &o = *strategy.m_afterApproach;
+        QVERIFY2(static_cast<int>(o.tipRest) == rest,
+                 qPrintable(QStringLiteral("rest %1, tip %2 mm below the face")
+                                .arg(static_cast<int>(o.tipRest))
+                                .arg((o.depthM - o.heldUpM) * 1e3)));
+    }
+
+    void aPhaseNearlyRightTurnsBeforeThePush_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Beyond what a push meshes (3.53°), within the tooth chamfers (4.60°): the approach leaves
+        // the teeth part way down the chamfers; one turn, one push (the count: approach, turn, push).
+        QTest::newRow("centred, +4.2°") << 0.0 << 4.2;
+        QTest::newRow("centred, -4.4°") << 0.0 << -4.4;
+        QTest::newRow("0.5 mm off, -4.3°") << 0.5 << -4.3;
+        QTest::newRow("-0.4 mm off, +4.5°") << -0.4 << 4.5;
+    }
+    void aPhaseNearlyRightTurnsBeforeThePush()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, 0, phaseDeg), true);
+        const auto base = unrelatedExperience();
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        const QString trace = traceOf(rec);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
+        QVERIFY2(rec.moves.size() == 3, qPrintable(trace));
+        QVERIFY2(rec.moves[1].move.isRotation() && rec.moves[1].move.steps == 2, qPrintable(trace));
+        // The way that meshes: towards the phase error.
+        QCOMPARE(rec.moves[1].move.kind, phaseDeg > 0 ? MoveKind::PlusTheta : MoveKind::MinusTheta);
+    }
+
+    void teethOnTheToothEndsAreNotSteppedSideways_data()
+    {
+        QTest::addColumn<double>("dxMm");
+        QTest::addColumn<double>("dyMm");
+        QTest::addColumn<double>("phaseDeg");
+        // Over the hole, off centre in its entry, the teeth on the teeth: the offset gives a moment
+        // (which on the face would point to the hole), but stepping sideways cannot help.
+        // The first five are where the moment pointed away from the hole (the first is seed 1's
+        // part 153): two face steps, taken back by tipHeld, cost 5-7 moves, and 9-11 before that.
+        QTest::newRow("-0.53 +0.42, +6.9°") << -0.53 << 0.42 << 6.9;
+        QTest::newRow("-0.65 0, +7°") << -0.65 << 0.0 << 7.0;
+        QTest::newRow("-0.65 0, -7°") << -0.65 << 0.0 << -7.0;
+        QTest::newRow("+0.53 -0.53, +7°") << 0.53 << -0.53 << 7.0;
+        QTest::newRow("+0.53 -0.53, -7°") << 0.53 << -0.53 << -7.0;
+        QTest::newRow("0.7 mm +X, +7°") << 0.7 << 0.0 << 7.0;
+        QTest::newRow("0.7 mm -Y, -8°") << 0.0 << -0.7 << -8.0;
+        QTest::newRow("0.6 mm both, +6°") << 0.45 << 0.45 << 6.0;
+    }
+    void teethOnTheToothEndsAreNotSteppedSideways()
+    {
+        QFETCH(double, dxMm);
+        QFETCH(double, dyMm);
+        QFETCH(double, phaseDeg);
+        Rig rig(errors(dxMm, dyMm, phaseDeg), true);
+        const auto base = unrelatedExperience();
+        assembly::LearnedStrategy strategy(rig.profile, base, 1);
+        const auto rec = rig.controller->run(strategy, 0);
+        const QString trace = traceOf(rec);
+        QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
+        for (const auto &m : rec.moves) {
+            const auto k = m.move.kind;
+            QVERIFY2(k != MoveKind::PlusX && k != MoveKind::MinusX && k != MoveKind::PlusY
+                         && k != MoveKind::MinusY,
+                     qPrintable(trace));
+        }
+        QVERIFY2(rec.moves.size() <= 4, qPrintable(trace)); // approach, a probe or two, push
     }
 
     void aTurnThatLetsTheTeethBiteCarriedTheTask_data()

@@ -199,6 +199,95 @@ private Q_SLOTS:
         QCOMPARE(m->name(), next);
     }
 
+    void teethOnTheToothEndsAreProbedNotStepped_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        QTest::addColumn<int>("rest");
+        QTest::addColumn<bool>("probe");
+        using R = assembly::Observation::TipRest;
+        // The approach left the tip at the tooth ends (the entry chamfer's depth): the offset in
+        // the entry gives a moment, or a side load, but the hole was found; the phase is wrong.
+        QTest::newRow("moment only, tooth ends")
+            << QList<int> {0, 0, -2, 1, 0, 0} << int(R::ToothEnds) << true;
+        QTest::newRow("side load 3, tooth ends")
+            << QList<int> {1, 0, -2, -1, -3, 0} << int(R::ToothEnds) << true;
+        // The same readings on the face: a hole missed sideways, stepped towards (or searched).
+        QTest::newRow("moment only, face") << QList<int> {0, 0, -2, 1, 0, 0} << int(R::Face) << false;
+        QTest::newRow("side load 3, face") << QList<int> {1, 0, -2, -1, -3, 0} << int(R::Face) << false;
+        QTest::newRow("moment only, not known") << QList<int> {0, 0, -2, 1, 0, 0} << int(R::Unknown) << false;
+    }
+    void teethOnTheToothEndsAreProbedNotStepped()
+    {
+        QFETCH(QList<int>, levels);
+        QFETCH(int, rest);
+        QFETCH(bool, probe);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        auto now = observe(profile, TaskPhase::FineMotion, levels, true);
+        now.tipRest = static_cast<assembly::Observation::TipRest>(rest);
+        const auto m = strategy.nextMove(now, TaskPhase::FineMotion);
+        QVERIFY(m);
+        const int limit = static_cast<int>(std::lround(profile.rotation.limit / profile.increments.theta));
+        const bool probed = m->isRotation() && m->steps == limit - 2;
+        QVERIFY2(probed == probe, qPrintable(m->name()));
+    }
+
+    void teethPartWayDownTheChamfersTurnFirst_data()
+    {
+        QTest::addColumn<QList<int>>("levels");
+        QTest::addColumn<int>("rest");
+        QTest::addColumn<QString>("first");
+        using R = assembly::Observation::TipRest;
+        // The approach stopped with the teeth part way down the tooth chamfers, the torsion spring
+        // wound a little: turn two increments the way that unwinds it (the profile's Mz move),
+        // then push.
+        QTest::newRow("Mz+1 on the chamfers")
+            << QList<int> {0, 0, -2, 0, 0, 1} << int(R::ToothChamfers) << QStringLiteral("-T×2");
+        QTest::newRow("Mz-2 on the chamfers, side load")
+            << QList<int> {-1, 0, -2, 0, 1, -2} << int(R::ToothChamfers) << QStringLiteral("+T×2");
+        // Deeper in with a little Mz: most such phases mesh in one push (seeds 1-48), so push.
+        QTest::newRow("Mz+1 deeper") << QList<int> {0, 0, -2, 0, 0, 1} << int(R::Deeper)
+                                     << QStringLiteral("free-insert");
+        // A push that wound the spring well into its range, deeper in: turn back, then push.
+        QTest::newRow("Mz+5 deeper") << QList<int> {-1, 0, -5, 0, 1, 5} << int(R::Deeper)
+                                     << QStringLiteral("-T×2");
+    }
+    void teethPartWayDownTheChamfersTurnFirst()
+    {
+        QFETCH(QList<int>, levels);
+        QFETCH(int, rest);
+        QFETCH(QString, first);
+        const learning::TuningProfile profile;
+        const auto base = someExperience();
+        assembly::LearnedStrategy strategy(profile, base, 1);
+        strategy.beginAssembly(0);
+        auto now = observe(profile, TaskPhase::FineMotion, levels, true, levels[2] <= -5);
+        now.tipRest = static_cast<assembly::Observation::TipRest>(rest);
+        const auto m = strategy.nextMove(now, TaskPhase::FineMotion);
+        QVERIFY(m);
+        QCOMPARE(m->name(), first);
+        if (!m->isRotation())
+            return;
+        // The turn let the teeth slide down (Mz gone, the load eased): the push comes next, not a
+        // phase probe of what now looks like teeth resting on teeth.
+        auto after = observe(profile, TaskPhase::FineMotion, {0, 0, -1, 0, 0, 0}, true);
+        after.tipRest = assembly::Observation::TipRest::Deeper;
+        strategy.moveDone(now, *m, after, MoveOutcome::Succeeded);
+        const auto next = strategy.nextMove(after, TaskPhase::FineMotion);
+        QVERIFY(next);
+        QCOMPARE(next->kind, MoveKind::GuardedInsert);
+        // Once an assembly: a second such contact is left to the other rules (a push that wound the
+        // spring to the guard's stop turns back by their own rule, aPushThatWoundTheTorsionSpring…).
+        if (now.tipRest != assembly::Observation::TipRest::ToothChamfers)
+            return;
+        strategy.moveDone(after, *next, now, MoveOutcome::Stalled);
+        const auto again = strategy.nextMove(now, TaskPhase::FineMotion);
+        QVERIFY(again);
+        QVERIFY2(again->name() != first, qPrintable(again->name()));
+    }
+
     void theProbeOnTeethPressedHardTurnsUnderTheLoad_data()
     {
         QTest::addColumn<QList<int>>("levels");
