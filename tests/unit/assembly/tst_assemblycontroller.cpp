@@ -292,11 +292,7 @@ private Q_SLOTS:
         QFETCH(double, dxMm);
         QFETCH(double, phaseDeg);
         Rig rig(errors(dxMm, 0, phaseDeg), true);
-        learning::ExperienceBase base; // one unrelated example: no random start move
-        learning::State elsewhere;
-        elsewhere.phase = TaskPhase::Insertion;
-        elsewhere.levels = {0, 0, -1, 0, 0, 5};
-        base.addSequence({{elsewhere.key(), learning::Move(MoveKind::GuardedInsert), 1.0}});
+        const auto base = unrelatedExperience();
         assembly::LearnedStrategy strategy(rig.profile, base, 1);
         const auto rec = rig.controller->run(strategy, 0);
         const QString trace = traceOf(rec);
@@ -334,11 +330,7 @@ private Q_SLOTS:
         const auto count = assembly::OracleMoves::count(*rig.cell, rig.profile, capture);
         QCOMPARE(count.lateral, 0);
         QCOMPARE(count.rotation, 1);
-        learning::ExperienceBase base; // one unrelated example: no random start move
-        learning::State elsewhere;
-        elsewhere.phase = TaskPhase::Insertion;
-        elsewhere.levels = {0, 0, -1, 0, 0, 5};
-        base.addSequence({{elsewhere.key(), learning::Move(MoveKind::GuardedInsert), 1.0}});
+        const auto base = unrelatedExperience();
         assembly::LearnedStrategy learnedStrategy(rig.profile, base, 1);
         assembly::FixedStrategy fixedStrategy(rig.profile);
         assembly::AssemblyStrategy &strategy
