@@ -71,7 +71,7 @@ SimulatedCell::SimulatedCell(const SimulatedCellConfig &config, ContactSolver so
     }
     m_partErrors = m_errors.errorsFor(0);
     m_error = drawRepeatability();
-    applyPose(config.robot.homePose, m_error);
+    applyPose(config.robot.homePose);
 }
 
 void SimulatedCell::loadPart(std::uint64_t index)
@@ -99,7 +99,7 @@ Expected<cell::Pose> SimulatedCell::moveTo(const cell::Pose &target)
     ++m_commands;
     m_clockS += m_config.robot.secondsPerMove;
     m_error = drawRepeatability();
-    applyPose(target, m_error);
+    applyPose(target);
     return m_reported;
 }
 
@@ -128,8 +128,7 @@ Expected<cell::GuardedMoveResult> SimulatedCell::guardedMoveTo(const cell::Pose 
         m_error = {from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.z + t * (to.z - from.z),
                    from.theta + t * (to.theta - from.theta)};
         applyPose({a.x + t * (target.x - a.x), a.y + t * (target.y - a.y), a.z + t * (target.z - a.z),
-                   a.theta + t * (target.theta - a.theta)},
-                  m_error);
+                   a.theta + t * (target.theta - a.theta)});
         m_clockS += m_config.robot.secondsPerGuardedStep;
         result.reached = m_reported;
         result.steps = k;
@@ -174,7 +173,7 @@ cell::Pose SimulatedCell::drawRepeatability()
     return e;
 }
 
-void SimulatedCell::applyPose(const cell::Pose &commanded, const cell::Pose &error)
+void SimulatedCell::applyPose(const cell::Pose &commanded)
 {
     const RobotProfile &r = m_config.robot;
     const cell::Pose previous = m_reported;
@@ -182,10 +181,10 @@ void SimulatedCell::applyPose(const cell::Pose &commanded, const cell::Pose &err
                   quantise(commanded.z, r.resolutionM), quantise(commanded.theta, r.thetaResolutionRad)};
     cell::Pose actual = m_reported;
     if (r.errorsEnabled) {
-        actual.x += m_biasX + error.x;
-        actual.y += m_biasY + error.y;
-        actual.z += m_biasZ + error.z;
-        actual.theta += error.theta;
+        actual.x += m_biasX + m_error.x;
+        actual.y += m_biasY + m_error.y;
+        actual.z += m_biasZ + m_error.z;
+        actual.theta += m_error.theta;
     }
     // Friction follows the direction of the commanded motion (not of the repeatability jitter);
     // a pure rotation keeps the last direction.

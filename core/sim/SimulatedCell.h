@@ -105,7 +105,8 @@ private:
                   PartErrorGenerator errors);
     /// The repeatability error of the next command (Table XII, 3σ), zero without robot errors.
     cell::Pose drawRepeatability();
-    void applyPose(const cell::Pose &commanded, const cell::Pose &error);
+    /// Moves the robot to @p commanded; the tool lands off it by the accuracy offset and m_error.
+    void applyPose(const cell::Pose &commanded);
     void update();
 
     SimulatedCellConfig m_config;
