@@ -117,6 +117,14 @@ learning::ExperienceBase unrelatedExperience()
     return base;
 }
 
+/// One assembly of @p rig's part by the learned strategy, with no random start move.
+learning::AssemblyRecord runLearned(Rig &rig)
+{
+    const auto base = unrelatedExperience();
+    assembly::LearnedStrategy strategy(rig.profile, base, 1);
+    return rig.controller->run(strategy, 0);
+}
+
 /// Checks what every record of every assembly must satisfy.
 void checkRecords(const learning::AssemblyRecord &rec)
 {
@@ -292,9 +300,7 @@ private Q_SLOTS:
         QFETCH(double, dxMm);
         QFETCH(double, phaseDeg);
         Rig rig(errors(dxMm, 0, phaseDeg), true);
-        const auto base = unrelatedExperience();
-        assembly::LearnedStrategy strategy(rig.profile, base, 1);
-        const auto rec = rig.controller->run(strategy, 0);
+        const auto rec = runLearned(rig);
         const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         checkRecords(rec);
@@ -389,9 +395,7 @@ private Q_SLOTS:
         QFETCH(double, dxMm);
         QFETCH(double, phaseDeg);
         Rig rig(errors(dxMm, 0, phaseDeg), true);
-        const auto base = unrelatedExperience();
-        assembly::LearnedStrategy strategy(rig.profile, base, 1);
-        const auto rec = rig.controller->run(strategy, 0);
+        const auto rec = runLearned(rig);
         const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         QVERIFY2(rec.moves.size() == 3, qPrintable(trace));
@@ -424,9 +428,7 @@ private Q_SLOTS:
         QFETCH(double, dyMm);
         QFETCH(double, phaseDeg);
         Rig rig(errors(dxMm, dyMm, phaseDeg), true);
-        const auto base = unrelatedExperience();
-        assembly::LearnedStrategy strategy(rig.profile, base, 1);
-        const auto rec = rig.controller->run(strategy, 0);
+        const auto rec = runLearned(rig);
         const QString trace = traceOf(rec);
         QVERIFY2(rec.success, qPrintable(rec.abortReason + QLatin1Char('\n') + trace));
         for (const auto &m : rec.moves) {
