@@ -13,12 +13,15 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
 #include <QIcon>
 #include <QMessageBox>
+#include <QTemporaryDir>
 
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
+#include <optional>
 
 namespace sc::ui {
 
@@ -85,7 +88,9 @@ int runWithParser(const QStringList &arguments)
         QStringLiteral("SQLite database file (default: %1).").arg(core::storage::Database::defaultPath()),
         QStringLiteral("FILE"));
     const QCommandLineOption screenshotsOption(
-        QStringLiteral("screenshots"), QStringLiteral("Render every panel to DIR/NN-panel.png and exit."),
+        QStringLiteral("screenshots"),
+        QStringLiteral("Render every panel to DIR/NN-panel.png and exit (on a scratch database unless "
+                       "--db is given)."),
         QStringLiteral("DIR"));
     parser.addOption(dbOption);
     parser.addOption(screenshotsOption);
@@ -107,8 +112,19 @@ int runWithParser(const QStringList &arguments)
         return kExitUsage;
     }
 
-    const QString dbPath
-        = parser.isSet(dbOption) ? parser.value(dbOption) : core::storage::Database::defaultPath();
+    // The screenshot mode runs a batch and records tuning samples: with no --db it does so in a
+    // scratch database, never in the user's own (removed when the program ends).
+    std::optional<QTemporaryDir> scratch;
+    QString dbPath = parser.isSet(dbOption) ? parser.value(dbOption) : core::storage::Database::defaultPath();
+    if (parser.isSet(screenshotsOption) && !parser.isSet(dbOption)) {
+        scratch.emplace(QDir::temp().filePath(QStringLiteral("splinecell-screenshots-XXXXXX")));
+        if (!scratch->isValid()) {
+            std::fprintf(stderr, "splinecell: cannot create a scratch database folder: %s\n",
+                         qPrintable(scratch->errorString()));
+            return kExitFailure;
+        }
+        dbPath = scratch->filePath(QStringLiteral("splinecell.db"));
+    }
     auto db = core::storage::Database::open(dbPath);
     if (!db) {
         const QString message = db.error().toString();

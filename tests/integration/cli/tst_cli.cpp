@@ -153,6 +153,23 @@ private Q_SLOTS:
         }
     }
 
+    void guiScreenshotsWithoutDbLeaveTheUsersDatabaseAlone()
+    {
+        // The screenshot batch goes into a scratch database, never into the default one.
+        QTemporaryDir dir;
+        const QString dataHome = dir.filePath(QStringLiteral("data"));
+        QVERIFY(QDir().mkpath(dataHome));
+        sc::tests::ProgramOptions options;
+        options.dataHome = dataHome;
+        options.offscreen = true;
+        const Run r = sc::tests::runProgram(
+            QStringLiteral(SPLINECELL_GUI_PATH),
+            {QStringLiteral("--screenshots"), dir.filePath(QStringLiteral("s"))}, options);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(!QDir(dir.filePath(QStringLiteral("s"))).entryList({QStringLiteral("*.png")}).isEmpty());
+        QCOMPARE(QDir(dataHome).entryList(QDir::AllEntries | QDir::NoDotAndDotDot), QStringList {});
+    }
+
     void guiRefusesBadDatabase()
     {
         QTemporaryDir dir;

@@ -8,7 +8,6 @@
 #include "core/session/SafeRetract.h"
 #include "core/sim/ThesisSensor.h"
 
-#include <QElapsedTimer>
 #include <QTest>
 
 using namespace sc;
@@ -29,6 +28,7 @@ public:
     bool isOpen() const override { return true; }
     calibration::Expected<core::cell::Pose> where() override
     {
+        ++m_wheres;
         if (m_silent < 0 || m_calls++ < m_silent)
             return calibration::makeError(QStringLiteral("no answer to 'where' within 1000 ms"));
         return m_pose;
@@ -48,6 +48,7 @@ public:
     core::cell::Pose m_pose {0.4, 0.0, -0.010, 0.0}; ///< 10 mm into the hole
     int m_moves = 0;
     int m_failMoves = 0; ///< moves that fail before one goes through
+    int m_wheres = 0; ///< every 'where' asked, answered or not
 
 private:
     int m_silent; ///< < 0: never answers
@@ -122,10 +123,12 @@ private Q_SLOTS:
         QuietSensor sensor;
         core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
         core::learning::AssemblyRecord rec = failedOnTheLink();
-        QElapsedTimer clock;
-        clock.start();
-        QVERIFY(!core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}, 200));
-        QVERIFY(clock.elapsed() < 10000); // bounded (the fake fails at once; a real link waits 1 s a try)
+        const int waitMs = 200;
+        QVERIFY(!core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}, waitMs));
+        // It asked, and it paused between tries that failed at once (a closed port): each try
+        // asks twice at most and takes kRetryMs at least, so the bound caps the tries.
+        QVERIFY(robot.m_wheres >= 1);
+        QVERIFY(robot.m_wheres <= 2 * (waitMs / core::session::SafeRetract::kRetryMs + 1));
         QCOMPARE(rec.moves.size(), std::size_t(1));
         QCOMPARE(robot.m_moves, 0);
     }
