@@ -114,7 +114,15 @@ void DatabasePanel::showInfo(const core::storage::DatabaseInfo &info)
     m_busy = false;
     m_check->setEnabled(true);
     m_path->setText(info.path);
-    m_size->setText(QLocale().formattedDataSize(info.fileSizeBytes));
+    // The write-ahead log holds the latest transactions until a checkpoint folds them into the
+    // file: the data's size is both.
+    const QLocale locale;
+    m_size->setText(info.walSizeBytes > 0
+                        ? tr("%1 (file %2 + write-ahead log %3)")
+                              .arg(locale.formattedDataSize(info.fileSizeBytes + info.walSizeBytes),
+                                   locale.formattedDataSize(info.fileSizeBytes),
+                                   locale.formattedDataSize(info.walSizeBytes))
+                        : locale.formattedDataSize(info.fileSizeBytes));
     m_schema->setText(
         tr("%1 (this build knows up to %2)").arg(info.schemaVersion).arg(info.latestSchemaVersion));
     m_journal->setText(info.journalMode);

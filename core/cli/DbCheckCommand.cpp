@@ -41,6 +41,7 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                   {QStringLiteral("integrity"), info->integrityMessage},
                                   {QStringLiteral("integrity_ok"), info->integrityOk},
                                   {QStringLiteral("file_size_bytes"), info->fileSizeBytes},
+                                  {QStringLiteral("wal_size_bytes"), info->walSizeBytes},
                                   {QStringLiteral("tables"), tables}});
     } else {
         out.text(QStringLiteral("database:        %1").arg(info->path));
@@ -50,7 +51,9 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
                      .arg(db->migrationsApplied()));
         out.text(QStringLiteral("journal mode:    %1").arg(info->journalMode));
         out.text(QStringLiteral("integrity:       %1").arg(info->integrityMessage));
-        out.text(QStringLiteral("size:            %1 bytes").arg(info->fileSizeBytes));
+        out.text(QStringLiteral("size:            %1 bytes (+ %2 bytes of write-ahead log)")
+                     .arg(info->fileSizeBytes)
+                     .arg(info->walSizeBytes));
         out.text(QStringLiteral("tables:"));
         for (const auto &[name, count] : info->tableCounts)
             out.text(QStringLiteral("  %1 %2").arg(name, -24).arg(count));

@@ -243,6 +243,8 @@ Expected<DatabaseInfo> Database::info(Integrity integrity) const
     out.schemaVersion = m_schemaVersion;
     out.latestSchemaVersion = Schema::latestVersion();
     out.fileSizeBytes = QFileInfo(m_path).size();
+    if (const QFileInfo wal(m_path + QStringLiteral("-wal")); wal.exists())
+        out.walSizeBytes = wal.size();
 
     QSqlQuery q(db);
     if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next())

@@ -356,6 +356,24 @@ private Q_SLOTS:
         QCOMPARE(q.value(0).toInt(), 1);
         QCOMPARE(q.value(1).toInt(), 1);
     }
+
+    void sizeCountsTheWriteAheadLog()
+    {
+        // Committed transactions sit in the -wal file until a checkpoint: the reported size
+        // must include them, or a busy database reads as a few KiB.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("wal.db"));
+        auto db = Database::open(path);
+        QVERIFY(db);
+        QSqlQuery q((*db)->connection());
+        QVERIFY(q.exec(QStringLiteral("CREATE TABLE blobs (b BLOB)")));
+        QVERIFY(q.exec(QStringLiteral("INSERT INTO blobs VALUES (zeroblob(200000))")));
+        auto info = (*db)->info(Database::Integrity::Quick);
+        QVERIFY(info);
+        QCOMPARE(info->fileSizeBytes, QFileInfo(path).size());
+        QCOMPARE(info->walSizeBytes, QFileInfo(path + QStringLiteral("-wal")).size());
+        QVERIFY(info->walSizeBytes > 200000);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestDatabase)
