@@ -7,7 +7,10 @@
 #include <QJsonParseError>
 #include <QSaveFile>
 
+#include <Eigen/SVD>
+
 #include <cmath>
+#include <limits>
 
 namespace sc::calibration {
 
@@ -168,15 +171,59 @@ const ElementFit *CalibrationDocument::fit(int element) const
     return nullptr;
 }
 
+Expected<void> CalibrationDocument::acceptable(bool toActivate) const
+{
+    if (sensorSerial.trimmed().isEmpty())
+        return makeError(QStringLiteral("a calibration needs a sensor serial to be accepted"), QString(), 0,
+                         QStringLiteral("sensor_serial"));
+    if (elements.empty() && !voltageMatrix)
+        return makeError(QStringLiteral("the calibration is empty: no element fits and no voltage matrix"));
+    if (toActivate) {
+        if (auto ok = effectiveVoltageMatrix(); !ok) {
+            Error e = ok.error();
+            e.message = QStringLiteral("cannot make this calibration active: ") + e.message;
+            return e;
+        }
+    }
+    return {};
+}
+
 bool CalibrationDocument::canConvert() const
 {
     return effectiveVoltageMatrix().hasValue();
 }
 
+namespace {
+/// Largest condition number of the volts → wrench matrix we accept. The thesis sensor's coupling
+/// matrix has 52.6 (App. A, lengths in m) and its element slopes agree within a factor of two; a
+/// matrix a thousand times worse amplifies the gauges' noise a thousand times more in some load
+/// direction, and a singular one (a zero or repeated row, a slope of 1e-300) cannot see that
+/// direction at all — the force limits would never trip on it.
+constexpr double kMaxConditionNumber = 1e4;
+
+Expected<std::pair<Matrix6, Vector6>> usable(const Matrix6 &c, const Vector6 &c0, const QString &field)
+{
+    if (!c.allFinite() || !c0.allFinite())
+        return makeError(QStringLiteral("the volts → wrench matrix is not finite"), QString(), 0, field);
+    const Eigen::JacobiSVD<Matrix6> svd(c);
+    const auto sv = svd.singularValues();
+    const double smallest = sv(5);
+    const double condition = smallest > 0.0 ? sv(0) / smallest : std::numeric_limits<double>::infinity();
+    if (!(condition <= kMaxConditionNumber))
+        return makeError(
+            QStringLiteral("the volts → wrench matrix is singular or nearly so (condition number "
+                           "%1, at most %2 accepted): some loads would read as zero")
+                .arg(condition, 0, 'g', 3)
+                .arg(kMaxConditionNumber, 0, 'g', 3),
+            QString(), 0, field);
+    return std::make_pair(c, c0);
+}
+} // namespace
+
 Expected<std::pair<Matrix6, Vector6>> CalibrationDocument::effectiveVoltageMatrix() const
 {
     if (voltageMatrix)
-        return std::make_pair(*voltageMatrix, voltageOffset);
+        return usable(*voltageMatrix, voltageOffset, QStringLiteral("voltage_matrix"));
     if (!couplingMatrix)
         return makeError(
             QStringLiteral("the calibration has neither a coupling matrix (geometry) nor a voltage "
@@ -187,14 +234,14 @@ Expected<std::pair<Matrix6, Vector6>> CalibrationDocument::effectiveVoltageMatri
         const ElementFit *f = fit(e);
         if (!f)
             return makeError(QStringLiteral("the calibration has no fit for element %1").arg(e));
-        if (f->slopeVPerN == 0.0)
-            return makeError(QStringLiteral("element %1 has a zero slope").arg(e));
+        if (f->slopeVPerN == 0.0 || !std::isfinite(f->slopeVPerN))
+            return makeError(QStringLiteral("element %1 has a zero or non-finite slope").arg(e));
         invSlope(e - 1) = 1.0 / f->slopeVPerN;
         intercept(e - 1) = f->interceptV;
     }
     // W = M · diag(1/s) · (V - b) = C V + c0 with C = M diag(1/s), c0 = -C b.
     const Matrix6 c = *couplingMatrix * invSlope.asDiagonal();
-    return std::make_pair(c, Vector6(-c * intercept));
+    return usable(c, Vector6(-c * intercept), QStringLiteral("coupling_matrix"));
 }
 
 Expected<Wrench> CalibrationDocument::wrenchFromVolts(const std::array<double, 6> &volts) const

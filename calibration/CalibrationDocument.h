@@ -46,6 +46,10 @@ struct CalibrationDocument
     bool canConvert() const;
     /// @brief The effective voltage → wrench matrix (C, or M · diag(1/s)) and its offset.
     Expected<std::pair<Matrix6, Vector6>> effectiveVoltageMatrix() const;
+    /// @brief Whether the document may be stored (a sensor serial, some content) and, when
+    /// @p toActivate, made the cell's active calibration (a usable volts → wrench matrix);
+    /// the error names the field.
+    Expected<void> acceptable(bool toActivate) const;
     /// @brief The wrench (SI) for six element voltages.
     Expected<Wrench> wrenchFromVolts(const std::array<double, 6> &volts) const;
 

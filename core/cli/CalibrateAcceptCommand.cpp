@@ -30,12 +30,19 @@ int CalibrateAcceptCommand::run(const QCommandLineParser &parser, const QStringL
         out.error(doc.error());
         return kExitFailure;
     }
+    const bool activate = !parser.isSet(QStringLiteral("inactive"));
+    if (auto ok = doc->acceptable(activate); !ok) {
+        calibration::Error e = ok.error();
+        e.file = positional.first(); // the fault is in this file, not in the database
+        out.error(e);
+        return kExitFailure;
+    }
     auto signedIn = CliCredentials::openAndSignIn(parser, out);
     if (!signedIn)
         return kExitFailure;
     const auto &[db, session] = *signedIn;
     storage::CalibrationStore store(*db);
-    auto info = store.accept(*doc, session, !parser.isSet(QStringLiteral("inactive")));
+    auto info = store.accept(*doc, session, activate);
     if (!info) {
         out.error(info.error());
         return kExitFailure;

@@ -81,17 +81,9 @@ Expected<StoredCalibrationInfo> CalibrationStore::accept(const CalibrationDocume
     if (auto ok = by.require(access::Permission::AcceptCalibration); !ok)
         return ok.error();
     const QString acceptedBy = by.actor();
-    if (doc.sensorSerial.trimmed().isEmpty())
-        return makeError(QStringLiteral("a calibration needs a sensor serial to be accepted"), m_db.path(), 0,
-                         QStringLiteral("sensor_serial"));
-    if (doc.elements.empty() && !doc.voltageMatrix)
-        return makeError(QStringLiteral("the calibration is empty: no element fits and no voltage matrix"),
-                         m_db.path());
-    if (activate) {
-        if (auto ok = doc.effectiveVoltageMatrix(); !ok)
-            return makeError(QStringLiteral("cannot make this calibration active: ") + ok.error().message,
-                             m_db.path());
-    }
+    // The document's own faults name its fields; the caller knows which file it came from.
+    if (auto ok = doc.acceptable(activate); !ok)
+        return ok.error();
     bool withinTolerance = !doc.elements.empty();
     for (const auto &f : doc.elements)
         withinTolerance = withinTolerance && f.withinTolerance;
@@ -258,6 +250,11 @@ CalibrationStore::activeChain(calibration::SensorChain::Adc adc) const
     const auto &doc = (*stored)->document;
     if (doc.elements.size() != calibration::SensorChain::kElements || !doc.couplingMatrix)
         return std::optional<calibration::SensorChain> {};
+    if (auto ok = doc.effectiveVoltageMatrix(); !ok) // stored before the check existed, say
+        return makeError(QStringLiteral("the active calibration %1 cannot convert readings: %2")
+                             .arg((*stored)->info.id)
+                             .arg(ok.error().message),
+                         m_db.path());
     std::array<calibration::ElementFit, calibration::SensorChain::kElements> fits;
     std::copy(doc.elements.begin(), doc.elements.end(), fits.begin());
     auto chain = calibration::SensorChain::create(fits, *doc.couplingMatrix, adc);

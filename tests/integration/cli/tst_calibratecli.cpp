@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -228,6 +229,35 @@ private Q_SLOTS:
         r = cli({QStringLiteral("calibrate"), QStringLiteral("accept"), kFixtures + "bad_geometry.json",
                  QStringLiteral("--db"), db});
         QCOMPARE(r.exitCode, 1);
+    }
+
+    void acceptRefusesACalibrationThatCannotSeeEveryLoad()
+    {
+        // A zero coupling matrix reads every wrench as zero: the cell's force limits would never
+        // trip. The error names the calibration file and its field; nothing is stored.
+        QTemporaryDir dir;
+        QFile in(kData + "sensor_v2_calibration.json");
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject doc = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonArray zero;
+        for (int i = 0; i < 6; ++i)
+            zero.append(QJsonArray {0, 0, 0, 0, 0, 0});
+        doc.insert(QStringLiteral("coupling_matrix"), zero);
+        const QString path = dir.filePath(QStringLiteral("zero.json"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QJsonDocument(doc).toJson());
+        out.close();
+        const QString db = dir.filePath(QStringLiteral("cell.db"));
+        Run r
+            = cli({QStringLiteral("calibrate"), QStringLiteral("accept"), path, QStringLiteral("--db"), db});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(QFileInfo(path).fileName().toUtf8() + ": field 'coupling_matrix'"),
+                 r.err.constData());
+        QVERIFY2(r.err.contains("singular"), r.err.constData());
+        r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db,
+                 QStringLiteral("--json")});
+        QCOMPARE(r.json().value(QStringLiteral("calibrations")).toArray().size(), 0);
     }
 };
 

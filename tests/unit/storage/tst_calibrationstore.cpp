@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <limits>
+
 using namespace sc::calibration;
 using namespace sc::core;
 using namespace sc::core::storage;
@@ -172,6 +174,10 @@ private Q_SLOTS:
         QTest::newRow("no serial") << 1 << "serial";
         QTest::newRow("empty") << 2 << "empty";
         QTest::newRow("active but cannot convert") << 3 << "cannot make this calibration active";
+        QTest::newRow("zero coupling matrix") << 4 << "singular";
+        QTest::newRow("two equal rows") << 5 << "singular";
+        QTest::newRow("slope of 1e-300 V/N") << 6 << "singular";
+        QTest::newRow("voltage matrix with a NaN") << 7 << "not finite";
     }
     void refusals()
     {
@@ -192,6 +198,16 @@ private Q_SLOTS:
         }
         if (kind == 3)
             doc.couplingMatrix.reset();
+        if (kind == 4) // every wrench would read zero: the force limits would never trip
+            doc.couplingMatrix = Matrix6::Zero();
+        if (kind == 5)
+            doc.couplingMatrix->row(1) = doc.couplingMatrix->row(0);
+        if (kind == 6)
+            doc.elements[2].slopeVPerN = 1e-300;
+        if (kind == 7) {
+            doc.voltageMatrix = Matrix6::Identity();
+            (*doc.voltageMatrix)(3, 3) = std::numeric_limits<double>::quiet_NaN();
+        }
         auto r = store.accept(doc, by);
         QVERIFY(!r.hasValue());
         QVERIFY2(r.error().message.contains(message, Qt::CaseInsensitive), qPrintable(r.error().toString()));
