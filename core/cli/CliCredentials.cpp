@@ -55,6 +55,13 @@ calibration::Expected<access::Session> CliCredentials::session(const QCommandLin
     QString password = qEnvironmentVariable("SPLINECELL_PASSWORD");
     if (password.isEmpty())
         password = readSecret(QStringLiteral("Password for %1: ").arg(user));
+    // No password at all (a script without SPLINECELL_PASSWORD, standard input closed) is not a
+    // wrong guess: counting it would lock the account, perhaps the only admin, for nothing.
+    if (password.isEmpty())
+        return calibration::makeError(QStringLiteral("no password given for '%1': set SPLINECELL_PASSWORD or "
+                                                     "type it when asked on a terminal")
+                                          .arg(user),
+                                      QString(), 0, QStringLiteral("--user"));
     return accounts.login(user, password);
 }
 

@@ -88,6 +88,21 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 2);
     }
 
+    void aMissingPasswordIsNotAWrongOne()
+    {
+        // Five wrong passwords lock an account; five runs with no password at all must not.
+        for (int i = 0; i < 6; ++i) {
+            const Run r = cli({QStringLiteral("user"), QStringLiteral("list"), QStringLiteral("--db"), m_db,
+                               QStringLiteral("--user"), QStringLiteral("root")});
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.err.contains("no password given for 'root'"), r.err.constData());
+        }
+        const Run r = cli({QStringLiteral("user"), QStringLiteral("list"), QStringLiteral("--db"), m_db,
+                           QStringLiteral("--user"), QStringLiteral("root")},
+                          {}, QStringLiteral("root-password"));
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+    }
+
     void auditVerifyPassesThenDetectsAnEditedRow()
     {
         Run r = cli(withDb({QStringLiteral("audit"), QStringLiteral("verify")}));
