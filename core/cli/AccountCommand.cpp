@@ -24,7 +24,8 @@ int AccountCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                                  : arguments().join(QLatin1Char(' '))));
         return kExitUsage;
     }
-    auto signedIn = CliCredentials::openAndSignIn(parser, out);
+    auto signedIn = CliCredentials::openAndSignIn(
+        parser, out, onlyReads() ? DatabaseOption::Use::Reads : DatabaseOption::Use::Writes);
     if (!signedIn)
         return kExitFailure;
     access::AccountStore accounts(*signedIn->db);

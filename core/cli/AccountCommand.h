@@ -18,6 +18,8 @@ public:
 protected:
     /// Number of positional arguments after the command words, and their names for messages.
     virtual QStringList arguments() const = 0;
+    /// True for a command that only reads the accounts (a missing --db file is then an error).
+    virtual bool onlyReads() const { return false; }
     virtual int runWith(access::AccountStore &accounts, const access::Session &session,
                         const QStringList &positional, const QCommandLineParser &parser, CliOutput &out)
         = 0;

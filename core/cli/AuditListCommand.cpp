@@ -29,7 +29,7 @@ int AuditListCommand::run(const QCommandLineParser &parser, const QStringList &p
                       .arg(parser.value(QStringLiteral("limit"))));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     QSqlDatabase c = db->connection();

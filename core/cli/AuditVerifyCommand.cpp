@@ -17,7 +17,7 @@ int AuditVerifyCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("audit verify: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     QSqlDatabase c = db->connection();

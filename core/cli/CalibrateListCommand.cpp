@@ -21,7 +21,7 @@ int CalibrateListCommand::run(const QCommandLineParser &parser, const QStringLis
         out.error(QStringLiteral("calibrate list: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     storage::CalibrationStore store(*db);

@@ -66,9 +66,9 @@ calibration::Expected<access::Session> CliCredentials::session(const QCommandLin
 }
 
 std::optional<CliCredentials::SignedIn> CliCredentials::openAndSignIn(const QCommandLineParser &parser,
-                                                                      CliOutput &out)
+                                                                      CliOutput &out, DatabaseOption::Use use)
 {
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, use);
     if (!db)
         return std::nullopt;
     access::AccountStore accounts(*db);

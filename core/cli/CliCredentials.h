@@ -3,6 +3,7 @@
 #include "calibration/Expected.h"
 #include "core/access/Session.h"
 #include "core/cli/CliOutput.h"
+#include "core/cli/DatabaseOption.h"
 #include "core/storage/Database.h"
 
 #include <QCommandLineParser>
@@ -36,7 +37,8 @@ public:
                                                           access::AccountStore &accounts);
     /// @brief Opens the database of --db and signs in to it (--user); prints the error (which
     /// names the file or the account) and returns nothing when either is refused.
-    static std::optional<SignedIn> openAndSignIn(const QCommandLineParser &parser, CliOutput &out);
+    static std::optional<SignedIn> openAndSignIn(const QCommandLineParser &parser, CliOutput &out,
+                                                 DatabaseOption::Use use = DatabaseOption::Use::Writes);
     /// A password read from the terminal without echo, or one line of standard input.
     static QString readSecret(const QString &prompt);
 };

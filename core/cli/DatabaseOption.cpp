@@ -1,5 +1,8 @@
 #include "core/cli/DatabaseOption.h"
 
+#include <QDir>
+#include <QFileInfo>
+
 namespace sc::core::cli {
 
 namespace {
@@ -20,9 +23,30 @@ QString DatabaseOption::path(const QCommandLineParser &parser)
 }
 
 std::unique_ptr<storage::Database> DatabaseOption::open(const QCommandLineParser &parser, CliOutput &out,
-                                                        storage::Database::Options options)
+                                                        Use use, storage::Database::Options options)
 {
-    auto db = storage::Database::open(path(parser), options);
+    const QString file = path(parser);
+    // The default file is made on first use, folders and all; a named one must be meant.
+    if (parser.isSet(kDbOption) && !QFileInfo::exists(file)) {
+        const QFileInfo fi(file);
+        if (use == Use::Reads) {
+            out.error(calibration::makeError(
+                QStringLiteral("no such database (a command that only reads does not create one: check the "
+                               "path)"),
+                fi.absoluteFilePath()));
+            return nullptr;
+        }
+        if (!fi.absoluteDir().exists()) {
+            out.error(calibration::makeError(
+                QStringLiteral(
+                    "no such database, and its folder %1 does not exist (check the path, or create "
+                    "the folder first)")
+                    .arg(fi.absolutePath()),
+                fi.absoluteFilePath()));
+            return nullptr;
+        }
+    }
+    auto db = storage::Database::open(file, options);
     if (!db) {
         out.error(db.error());
         return nullptr;

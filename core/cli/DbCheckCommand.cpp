@@ -20,7 +20,7 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
     }
     storage::Database::Options options;
     options.integrity = storage::Database::Integrity::Full;
-    auto db = DatabaseOption::open(parser, out, options);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Writes, options);
     if (!db)
         return kExitFailure;
     auto info = db->info(storage::Database::Integrity::Full);

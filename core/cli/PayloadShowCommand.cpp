@@ -20,7 +20,7 @@ int PayloadShowCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("payload show: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     auto latest = live::TareStore(*db).latestPayload();

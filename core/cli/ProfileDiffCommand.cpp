@@ -30,7 +30,7 @@ int ProfileDiffCommand::run(const QCommandLineParser &parser, const QStringList 
     std::unique_ptr<profiles::ProfileStore> store;
     if (!profiles::ProfileReference::isFile(positional[0])
         || !profiles::ProfileReference::isFile(positional[1])) {
-        db = DatabaseOption::open(parser, out);
+        db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
         if (!db)
             return kExitFailure;
         store = std::make_unique<profiles::ProfileStore>(*db);

@@ -19,7 +19,7 @@ int ProfileListCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("profile list: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

@@ -43,7 +43,7 @@ int ProfileProposeCommand::run(const QCommandLineParser &parser, const QStringLi
         out.error(QStringLiteral("profile propose: --k must be a number greater than 0"));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

@@ -40,7 +40,7 @@ int ProfileShowCommand::run(const QCommandLineParser &parser, const QStringList 
             return kExitUsage;
         }
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

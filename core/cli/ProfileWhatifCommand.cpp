@@ -39,7 +39,7 @@ int ProfileWhatifCommand::run(const QCommandLineParser &parser, const QStringLis
         return kExitUsage;
     }
     // The active profile is the database's; nothing is written to it.
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

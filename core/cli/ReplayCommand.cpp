@@ -50,7 +50,7 @@ int ReplayCommand::run(const QCommandLineParser &parser, const QStringList &posi
             ids.push_back(id);
         }
     }
-    auto db = DatabaseOption::open(parser, out);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

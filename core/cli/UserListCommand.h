@@ -18,6 +18,7 @@ public:
 
 protected:
     QStringList arguments() const override { return {}; }
+    bool onlyReads() const override { return true; }
     int runWith(access::AccountStore &accounts, const access::Session &session, const QStringList &positional,
                 const QCommandLineParser &parser, CliOutput &out) override;
 };

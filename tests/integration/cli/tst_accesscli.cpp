@@ -39,7 +39,12 @@ private:
     }
 
 private Q_SLOTS:
-    void initTestCase() { m_db = m_dir.filePath(QStringLiteral("access.db")); }
+    void initTestCase()
+    {
+        m_db = m_dir.filePath(QStringLiteral("access.db"));
+        QVERIFY(cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), m_db}).exitCode
+                == 0); // a fresh file: the reading commands below do not create one
+    }
 
     void freshInstallSaysAccessControlIsOff()
     {

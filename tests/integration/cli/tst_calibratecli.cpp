@@ -205,6 +205,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString db = dir.filePath(QStringLiteral("cell.db"));
+        QVERIFY(cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), db}).exitCode
+                == 0); // a fresh file: the reading commands below do not create one
         Run r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db,
                      QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
@@ -255,9 +257,7 @@ private Q_SLOTS:
         QVERIFY2(r.err.contains(QFileInfo(path).fileName().toUtf8() + ": field 'coupling_matrix'"),
                  r.err.constData());
         QVERIFY2(r.err.contains("singular"), r.err.constData());
-        r = cli({QStringLiteral("calibrate"), QStringLiteral("list"), QStringLiteral("--db"), db,
-                 QStringLiteral("--json")});
-        QCOMPARE(r.json().value(QStringLiteral("calibrations")).toArray().size(), 0);
+        QVERIFY(!QFile::exists(db)); // refused before the database was even opened
     }
 };
 

@@ -121,6 +121,41 @@ private Q_SLOTS:
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList {QStringLiteral("random.db")});
     }
 
+    void aMistypedDbPathIsNotAnEmptyDatabase_data()
+    {
+        QTest::addColumn<QStringList>("command");
+        QTest::addColumn<QString>("file"); // relative to the temporary folder
+        QTest::addColumn<QString>("says");
+        QTest::newRow("audit verify reads") << QStringList {QStringLiteral("audit"), QStringLiteral("verify")}
+                                            << QStringLiteral("typo.db") << QStringLiteral("only reads");
+        QTest::newRow("user list reads") << QStringList {QStringLiteral("user"), QStringLiteral("list")}
+                                         << QStringLiteral("typo.db") << QStringLiteral("only reads");
+        QTest::newRow("profile list reads") << QStringList {QStringLiteral("profile"), QStringLiteral("list")}
+                                            << QStringLiteral("typo.db") << QStringLiteral("only reads");
+        QTest::newRow("db check makes no folders")
+            << QStringList {QStringLiteral("db"), QStringLiteral("check")}
+            << QStringLiteral("no/such/dir/x.db") << QStringLiteral("does not exist");
+        QTest::newRow("learn makes no folders")
+            << QStringList {QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("1")}
+            << QStringLiteral("no/such/dir/x.db") << QStringLiteral("does not exist");
+    }
+    void aMistypedDbPathIsNotAnEmptyDatabase()
+    {
+        // A reading command on a file that is not there would report on an empty database made
+        // up on the spot ("audit log intact: 0 records"); a writing one makes the file, but only in
+        // a folder that exists.
+        QFETCH(QStringList, command);
+        QFETCH(QString, file);
+        QFETCH(QString, says);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(file);
+        const Run r = cli(command << QStringLiteral("--db") << path);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()), r.err.constData());
+        QVERIFY2(QString::fromUtf8(r.err).contains(says), r.err.constData());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot), QStringList {});
+    }
+
     void guiVersionAndHelpNeedNoDisplay()
     {
         QProcess p;

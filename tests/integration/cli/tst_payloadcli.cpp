@@ -50,6 +50,8 @@ private Q_SLOTS:
     {
         QStandardPaths::setTestModeEnabled(true);
         m_db = m_dir.filePath(QStringLiteral("payload.db"));
+        QVERIFY(cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), m_db}).exitCode
+                == 0); // a fresh file: the reading commands below do not create one
     }
 
     void showsNoneOnAFreshDatabase()

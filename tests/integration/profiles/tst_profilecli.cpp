@@ -128,6 +128,8 @@ private Q_SLOTS:
         // A fresh database: nothing stored, the thesis' settings run. An engineer starts a
         // candidate from them, so they can be shown and diffed by name like a stored profile.
         const QString db = m_dir.filePath(QStringLiteral("builtin.db"));
+        QVERIFY(cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), db}).exitCode
+                == 0); // a fresh file: the reading commands below do not create one
         const auto on = [&](QStringList args) {
             args << QStringLiteral("--db") << db << QStringLiteral("--json");
             return cli(args);
@@ -304,6 +306,8 @@ private Q_SLOTS:
                                 QStringLiteral("--db"),
                                 db,
                                 QStringLiteral("--json")};
+        QVERIFY(cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), db}).exitCode
+                == 0); // a fresh file: the reading commands below do not create one
         Run r = cli(args);
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray candidate
