@@ -2,6 +2,7 @@
 
 #include "calibration/Units.h"
 #include "core/device/CancelToken.h"
+#include "core/learning/PcdCapacity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +18,11 @@ using learning::TaskPhase;
 namespace {
 
 // PCD load capacities (Table IV): beyond these the springs dislocate (§4.3 item 7), so the
-// controller aborts before. Compression 84 lb, tension 56 lb, lateral 4 lb, cocking 18 lb·in.
-constexpr double kCompressionCapacityN = 84.0 * 4.4482216152605;
-constexpr double kTensionCapacityN = 56.0 * 4.4482216152605;
-constexpr double kLateralCapacityN = 4.0 * 4.4482216152605;
-constexpr double kCockingCapacityNm = 18.0 * 4.4482216152605 * 0.0254;
+// controller aborts before.
+constexpr double kCompressionCapacityN = learning::PcdCapacity::kCompressionN;
+constexpr double kTensionCapacityN = learning::PcdCapacity::kTensionN;
+constexpr double kLateralCapacityN = learning::PcdCapacity::kLateralN;
+constexpr double kCockingCapacityNm = learning::PcdCapacity::kCockingNm;
 // Torsion: the PCD's 5° range (Table IV) on its torsion spring (PcdProfile's estimate,
 // 34 lb·in/rad): 0.335 N·m. The approach stops at 60 % of it, and a move down from a wound
 // spring counts as dislocating it when the load then drops (kTorsionLimitNm).

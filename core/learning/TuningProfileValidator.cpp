@@ -1,6 +1,7 @@
 #include "core/learning/TuningProfileValidator.h"
 
 #include "calibration/Expected.h"
+#include "core/learning/PcdCapacity.h"
 
 #include <cmath>
 
@@ -22,6 +23,18 @@ QString num(double v)
     return QString::number(v, 'g', 6);
 }
 
+// Upper bounds: each says where it comes from at its use.
+constexpr double kMaxEdgeN = 1000.0;
+constexpr double kMaxEdgeNm = 100.0;
+constexpr double kMaxLateralStepM = 0.1 * PcdCapacity::kInM;
+constexpr double kMaxAxialStepM = 5.0e-3;
+constexpr double kMaxTurnRad = 10.0 * units::kRadPerDeg;
+constexpr double kMaxRetractM = 100.0e-3;
+constexpr double kMaxSpiralRadiusM = 5.0e-3;
+constexpr int kMaxJamRestarts = 10;
+constexpr int kMaxMoves = 10000;
+constexpr int kMaxSetMoves = 20;
+
 class Checker
 {
 public:
@@ -42,6 +55,20 @@ public:
             fail(field,
                  QStringLiteral("%1 %2 is below %3 %2 (%4)")
                      .arg(num(value * toFile), unit, num(minimum * toFile), why));
+    }
+    /// @p value (SI, finite) must not exceed @p maximum (SI).
+    void atMost(const QString &field, double value, double maximum, double toFile, const QString &unit,
+                const QString &why)
+    {
+        if (std::isfinite(value) && value > maximum)
+            fail(field,
+                 QStringLiteral("%1 %2 is above %3 %2 (%4)")
+                     .arg(num(value * toFile), unit, num(maximum * toFile), why));
+    }
+    void atMostCount(const QString &field, int value, int maximum, const QString &why)
+    {
+        if (value > maximum)
+            fail(field, QStringLiteral("%1 is above %2 (%3)").arg(value).arg(maximum).arg(why));
     }
     void positive(const QString &field, double value, double toFile, const QString &unit)
     {
@@ -93,7 +120,14 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
                                .arg(num(e[k]), unit, num(e[k - 1])));
                 }
             }
-            if (sensorRange && std::isfinite(e.back()) && e.back() > std::fabs((*sensorRange)[a]))
+            // Without the sensor's range, still nothing the cell can take: the PCD dislocates long
+            // before (Table IV: 374 N, 2.0 N·m).
+            const double ceiling = a < 3 ? kMaxEdgeN : kMaxEdgeNm;
+            if (std::isfinite(e.back()) && e.back() > ceiling)
+                c.fail(QStringLiteral("%1[4]").arg(base),
+                       QStringLiteral("%1 %2 is beyond any reading the cell can take (%3 %2 at most)")
+                           .arg(num(e.back()), unit, num(ceiling)));
+            else if (sensorRange && std::isfinite(e.back()) && e.back() > std::fabs((*sensorRange)[a]))
                 c.fail(QStringLiteral("%1[4]").arg(base),
                        QStringLiteral("%1 %2 lies outside the sensor's range (±%3 %2)")
                            .arg(num(e.back()), unit, num(std::fabs((*sensorRange)[a]))));
@@ -137,6 +171,21 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
                                   "threshold %2 N")
                        .arg(num(t.lower), num(t.upper)));
         } else {
+            // A guarded move stops at the threshold: beyond the PCD's capacity it would press
+            // until the springs dislocate (the controller's own limit aborts the assembly then).
+            const double lowest = a < 2 ? -PcdCapacity::kLateralN : -PcdCapacity::kCompressionN;
+            const double highest = a < 2 ? PcdCapacity::kLateralN : PcdCapacity::kTensionN;
+            const QString table = a < 2 ? QStringLiteral("the PCD's lateral capacity, 4 lb, Table IV")
+                                        : QStringLiteral("the PCD's compression capacity, 84 lb, Table IV");
+            if (t.lower < lowest)
+                c.fail(base + QStringLiteral(".lower"),
+                       QStringLiteral("%1 N is beyond %2 N (%3)").arg(num(t.lower), num(lowest), table));
+            if (t.upper > highest)
+                c.fail(
+                    base + QStringLiteral(".upper"),
+                    QStringLiteral("%1 N is beyond %2 N (%3)")
+                        .arg(num(t.upper), num(highest),
+                             a < 2 ? table : QStringLiteral("the PCD's tension capacity, 56 lb, Table IV")));
             if (t.lower >= 0.0)
                 c.fail(
                     base + QStringLiteral(".lower"),
@@ -152,6 +201,15 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
     c.atLeast(QStringLiteral("increments.xy_mm"), p.increments.xy, kRobotResolution, toMm, mm, resolution);
     c.atLeast(QStringLiteral("increments.z_mm"), p.increments.z, kRobotResolution, toMm, mm, resolution);
     c.positive(QStringLiteral("increments.theta_deg"), p.increments.theta, toDeg, deg);
+    // And no coarser than the compliance takes: a lateral step beyond the PCD's lateral range
+    // (0.1 in, Table IV) drags the shaft against its stops; a Z step beyond the approach height
+    // (5 mm, App. G) jumps the contact; a turn beyond the phase search's reach makes no sense.
+    const QString lateralRange = QStringLiteral("the PCD's lateral range, 0.1 in, Table IV");
+    c.atMost(QStringLiteral("increments.xy_mm"), p.increments.xy, kMaxLateralStepM, toMm, mm, lateralRange);
+    c.atMost(QStringLiteral("increments.z_mm"), p.increments.z, kMaxAxialStepM, toMm, mm,
+             QStringLiteral("the approach height, App. G"));
+    c.atMost(QStringLiteral("increments.theta_deg"), p.increments.theta, kMaxTurnRad, toDeg, deg,
+             QStringLiteral("the ±10° phase search, §6.6"));
 
     // Rotation search (§5.6, §6.6).
     c.positive(QStringLiteral("rotation_search.step_deg"), p.rotation.step, toDeg, deg);
@@ -181,6 +239,10 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
               resolution);
     if (p.spiral.maxSetMoves < 0)
         c.fail(QStringLiteral("spiral.max_set_moves"), QStringLiteral("must be 0 or more"));
+    c.atMost(QStringLiteral("spiral.max_radius_mm"), p.spiral.maxRadius, kMaxSpiralRadiusM, toMm, mm,
+             QStringLiteral("our choice: ten times the part errors' σ of 0.5 mm, §6.5"));
+    c.atMostCount(QStringLiteral("spiral.max_set_moves"), p.spiral.maxSetMoves, kMaxSetMoves,
+                  QStringLiteral("our choice"));
 
     // Termination (§6.5, §5.6).
     c.atLeast(QStringLiteral("termination.bottom_tolerance_mm"), p.termination.bottomTolerance,
@@ -197,6 +259,12 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
         c.fail(QStringLiteral("termination.max_jam_restarts"), QStringLiteral("must be 0 or more"));
     c.atLeast(QStringLiteral("termination.retract_mm"), p.termination.retractDistance, kRobotResolution, toMm,
               mm, resolution);
+    c.atMost(QStringLiteral("termination.retract_mm"), p.termination.retractDistance, kMaxRetractM, toMm, mm,
+             QStringLiteral("our choice: the cell's working height above the hole"));
+    c.atMostCount(QStringLiteral("termination.max_jam_restarts"), p.termination.maxJamRestarts,
+                  kMaxJamRestarts, QStringLiteral("§5.6 restarts once"));
+    c.atMostCount(QStringLiteral("termination.max_moves"), p.termination.maxMoves, kMaxMoves,
+                  QStringLiteral("our choice: 25 times the default 400"));
     if (p.termination.maxMoves < 1)
         c.fail(QStringLiteral("termination.max_moves"), QStringLiteral("must be 1 or more"));
 

@@ -186,6 +186,42 @@ private Q_SLOTS:
         QTest::newRow("upper not positive")
             << "thresholds_N.Fy.upper" << QJsonValue(0.0) << "thresholds_N.Fy.upper"
             << "above 0";
+        QTest::newRow("Fz upper beyond the PCD's tension capacity")
+            << "thresholds_N.Fz.upper" << QJsonValue(1e308) << "thresholds_N.Fz.upper"
+            << "tension capacity";
+        QTest::newRow("Fz lower beyond the PCD's compression capacity")
+            << "thresholds_N.Fz.lower" << QJsonValue(-1e9) << "thresholds_N.Fz.lower"
+            << "compression capacity";
+        QTest::newRow("Fx beyond the PCD's lateral capacity")
+            << "thresholds_N.Fx.upper" << QJsonValue(18.0) << "thresholds_N.Fx.upper"
+            << "lateral capacity";
+        QTest::newRow("edge beyond any reading")
+            << "edges.Fz.negative" << QJsonValue(numbers({5, 10, 20, 40, 1e9})) << "edges.Fz.negative[4]"
+            << "beyond any reading";
+        QTest::newRow("moment edge beyond any reading")
+            << "edges.Mz.positive" << QJsonValue(numbers({0.1, 0.2, 0.3, 0.4, 1e6})) << "edges.Mz.positive[4]"
+            << "beyond any reading";
+        QTest::newRow("xy beyond the PCD's lateral range")
+            << "increments.xy_mm" << QJsonValue(1000.0) << "increments.xy_mm"
+            << "lateral range";
+        QTest::newRow("z beyond the approach height")
+            << "increments.z_mm" << QJsonValue(6.0) << "increments.z_mm"
+            << "approach height";
+        QTest::newRow("theta beyond the phase search")
+            << "increments.theta_deg" << QJsonValue(11.0) << "increments.theta_deg"
+            << "phase search";
+        QTest::newRow("retract of a kilometre")
+            << "termination.retract_mm" << QJsonValue(1e6) << "termination.retract_mm"
+            << "working height";
+        QTest::newRow("a million jam restarts")
+            << "termination.max_jam_restarts" << QJsonValue(1000000) << "termination.max_jam_restarts"
+            << "restarts once";
+        QTest::newRow("max moves beyond 10000")
+            << "termination.max_moves" << QJsonValue(10001) << "termination.max_moves"
+            << "25 times";
+        QTest::newRow("spiral radius beyond 5 mm")
+            << "spiral.max_radius_mm" << QJsonValue(50.0) << "spiral.max_radius_mm"
+            << "ten times";
         QTest::newRow("z finer than the robot") << "increments.z_mm" << QJsonValue(0.005) << "increments.z_mm"
                                                 << "robot's resolution";
         QTest::newRow("xy finer than the robot")
