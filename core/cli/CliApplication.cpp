@@ -92,7 +92,10 @@ int CliApplication::run(const QStringList &arguments, CliOutput &out)
     QStringList parseArgs {QStringLiteral("splinecell-cli ") + name};
     parseArgs += args.mid(wordCount);
     if (!parser.parse(parseArgs)) {
+        // Asked for JSON, a usage error still gets its document.
+        out.setJson(args.mid(wordCount).contains(QStringLiteral("--json")));
         out.error(QStringLiteral("%1: %2 (see 'splinecell-cli %1 --help')").arg(name, parser.errorText()));
+        out.finish(kExitUsage);
         return kExitUsage;
     }
     if (parser.isSet(help)) {
@@ -100,7 +103,9 @@ int CliApplication::run(const QStringList &arguments, CliOutput &out)
         return kExitOk;
     }
     out.setJson(parser.isSet(json));
-    return command->run(parser, parser.positionalArguments(), out);
+    const int code = command->run(parser, parser.positionalArguments(), out);
+    out.finish(code);
+    return code;
 }
 
 } // namespace sc::core::cli

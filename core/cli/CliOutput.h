@@ -8,12 +8,15 @@
 #include <QTextStream>
 
 #include <cstdio>
+#include <optional>
 
 namespace sc::core::cli {
 
 /**
  * @brief Where a command writes: human text or one JSON document on stdout, errors and
- * progress on stderr. With --json nothing but the JSON document goes to stdout.
+ * progress on stderr. With --json nothing but the JSON document goes to stdout, and a command
+ * that fails before writing its document gets one all the same (finish()): the error, so that
+ * a script always reads exactly one document.
  */
 class CliOutput
 {
@@ -37,10 +40,36 @@ public:
     {
         m_out << QString::fromUtf8(QJsonDocument(object).toJson(QJsonDocument::Indented));
         m_out.flush();
+        m_wroteDocument = true;
     }
     /// An error message on stderr, prefixed with the program name.
-    void error(const QString &message) { m_err << "splinecell-cli: " << message << Qt::endl; }
-    void error(const calibration::Error &e) { error(e.toString()); }
+    void error(const QString &message)
+    {
+        calibration::Error e;
+        e.message = message;
+        error(e);
+    }
+    void error(const calibration::Error &e)
+    {
+        m_err << "splinecell-cli: " << e.toString() << Qt::endl;
+        if (!m_firstError)
+            m_firstError = e;
+    }
+    /// @brief Ends the command: in JSON mode, a failure (@p exitCode ≠ 0) that wrote no document
+    /// writes `{"error": {message, file, line, field}, "exit_code": N}` with its first error.
+    void finish(int exitCode)
+    {
+        if (!m_json || m_wroteDocument || exitCode == 0)
+            return;
+        QJsonObject error {{QStringLiteral("message"), m_firstError ? m_firstError->message : QString()}};
+        if (m_firstError && !m_firstError->file.isEmpty())
+            error.insert(QStringLiteral("file"), m_firstError->file);
+        if (m_firstError && m_firstError->line > 0)
+            error.insert(QStringLiteral("line"), m_firstError->line);
+        if (m_firstError && !m_firstError->field.isEmpty())
+            error.insert(QStringLiteral("field"), m_firstError->field);
+        document({{QStringLiteral("error"), error}, {QStringLiteral("exit_code"), exitCode}});
+    }
     /// Progress and notes on stderr (never pollutes the JSON on stdout).
     void progress(const QString &message)
     {
@@ -52,6 +81,8 @@ private:
     QTextStream m_out;
     QTextStream m_err;
     bool m_json = false;
+    bool m_wroteDocument = false;
+    std::optional<calibration::Error> m_firstError;
 };
 
 } // namespace sc::core::cli

@@ -104,8 +104,12 @@ private Q_SLOTS:
         const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("elements"), kFixtures + file,
                            QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY(r.out.isEmpty());
         QVERIFY2(r.err.contains(message), r.err.constData());
+        // --json: the one document on stdout is the error, with the file it names.
+        const QJsonObject error = r.json().value(QStringLiteral("error")).toObject();
+        QVERIFY2(error.value(QStringLiteral("file")).toString().endsWith(file), r.out.constData());
+        QVERIFY(!error.value(QStringLiteral("message")).toString().isEmpty());
+        QCOMPARE(r.json().value(QStringLiteral("exit_code")).toInt(), 1);
     }
 
     void couplingJson()

@@ -113,12 +113,52 @@ private Q_SLOTS:
         const Run r = cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path,
                            QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY(r.out.isEmpty());
         QVERIFY2(QString::fromUtf8(r.err).contains(QFileInfo(path).absoluteFilePath()), r.err.constData());
+        QCOMPARE(QJsonDocument::fromJson(r.out)
+                     .object()
+                     .value(QStringLiteral("error"))
+                     .toObject()
+                     .value(QStringLiteral("file"))
+                     .toString(),
+                 QFileInfo(path).absoluteFilePath());
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         QCOMPARE(f.readAll(), bytes);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList {QStringLiteral("random.db")});
+    }
+
+    void jsonFailuresStillPrintOneDocument_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::newRow("unknown option") << QStringList {QStringLiteral("db"), QStringLiteral("check"),
+                                                        QStringLiteral("--bogus"), QStringLiteral("--json")}
+                                        << 2;
+        QTest::newRow("missing option")
+            << QStringList {QStringLiteral("learn"), QStringLiteral("--json")} << 2;
+        QTest::newRow("missing file")
+            << QStringList {QStringLiteral("calibrate"), QStringLiteral("coupling"),
+                            QStringLiteral("/nonexistent/g.json"), QStringLiteral("--json")}
+            << 1;
+    }
+    void jsonFailuresStillPrintOneDocument()
+    {
+        // A script reads exactly one document from stdout, success or not.
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        const Run r = cli(args);
+        QCOMPARE(r.exitCode, exitCode);
+        QJsonParseError parsed;
+        const QJsonDocument doc = QJsonDocument::fromJson(r.out, &parsed);
+        QVERIFY2(parsed.error == QJsonParseError::NoError, r.out.constData());
+        QCOMPARE(doc.object().value(QStringLiteral("exit_code")).toInt(), exitCode);
+        const QString message = doc.object()
+                                    .value(QStringLiteral("error"))
+                                    .toObject()
+                                    .value(QStringLiteral("message"))
+                                    .toString();
+        QVERIFY(!message.isEmpty());
+        QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData()); // the same words on stderr
     }
 
     void aMistypedDbPathIsNotAnEmptyDatabase_data()

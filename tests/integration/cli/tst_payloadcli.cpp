@@ -132,7 +132,14 @@ private Q_SLOTS:
         const Run r = cli(set(mass, com));
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("field '%1'").arg(field).toUtf8()), r.err.constData());
-        QVERIFY(r.out.isEmpty());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object(); // --json: the error's document
+        const QJsonObject error = o.value(QStringLiteral("error")).toObject();
+        QVERIFY2(error.value(QStringLiteral("field")).toString() == field
+                     || error.value(QStringLiteral("message"))
+                            .toString()
+                            .contains(QStringLiteral("'%1'").arg(field)),
+                 r.out.constData());
+        QCOMPARE(o.value(QStringLiteral("exit_code")).toInt(), 2);
         const QByteArray after
             = cli(withDb({QStringLiteral("payload"), QStringLiteral("show"), QStringLiteral("--json")})).out;
         QCOMPARE(after, before); // nothing written
