@@ -35,4 +35,20 @@ storage::Migration AccessSchema::migration()
             }};
 }
 
+storage::Migration AccessSchema::headMigration()
+{
+    return {7,
+            QStringLiteral("audit head"),
+            {
+                QStringLiteral("CREATE TABLE audit_head ("
+                               " id INTEGER PRIMARY KEY CHECK (id = 1),"
+                               " last_id INTEGER NOT NULL,"
+                               " last_hash VARCHAR(64) NOT NULL)"),
+                QStringLiteral("INSERT INTO audit_head (id, last_id, last_hash) "
+                               "SELECT 1, id, hash FROM audit_log ORDER BY id DESC LIMIT 1"),
+                QStringLiteral("CREATE TRIGGER audit_head_no_delete BEFORE DELETE ON audit_head "
+                               "BEGIN SELECT RAISE(ABORT, 'the audit log is append-only'); END"),
+            }};
+}
+
 } // namespace sc::core::access

@@ -11,6 +11,9 @@ class AccessSchema
 {
 public:
     static storage::Migration migration();
+    /// @brief Migration 7: the audit log's head (its newest row's id and hash), so that rows cut
+    /// off the end are found as well; seeded from the log as it stands.
+    static storage::Migration headMigration();
 };
 
 } // namespace sc::core::access

@@ -88,6 +88,15 @@ calibration::Expected<AuditRecord> AuditLog::append(QSqlDatabase &db, const Sess
     if (!q.exec())
         return makeError(QStringLiteral("cannot append to the audit log: ") + q.lastError().text(),
                          db.databaseName());
+    // The head moves with the row, in the same transaction (an upsert both SQLite and PostgreSQL read).
+    q.prepare(QStringLiteral("INSERT INTO audit_head (id, last_id, last_hash) VALUES (1, ?, ?) "
+                             "ON CONFLICT (id) DO UPDATE SET last_id = excluded.last_id, "
+                             "last_hash = excluded.last_hash"));
+    q.addBindValue(r.id);
+    q.addBindValue(r.hash);
+    if (!q.exec())
+        return makeError(QStringLiteral("cannot move the audit log's head: ") + q.lastError().text(),
+                         db.databaseName());
     return r;
 }
 
@@ -136,6 +145,42 @@ calibration::Expected<AuditVerification> AuditLog::verify(QSqlDatabase &db)
         }
         previous = r.hash;
         expectedId = r.id + 1;
+    }
+    v.headHash = previous;
+    // The chain cannot see its own end: the head says where it was.
+    QSqlQuery h(db);
+    if (!h.exec(QStringLiteral("SELECT last_id, last_hash FROM audit_head WHERE id = 1")))
+        return makeError(QStringLiteral("cannot read the audit log's head: ") + h.lastError().text(),
+                         db.databaseName());
+    const qint64 lastId = expectedId - 1;
+    if (!h.next()) {
+        if (lastId > 0) {
+            v.ok = false;
+            v.firstBadId = lastId;
+            v.problem
+                = QStringLiteral("the log has %1 row(s) but no head record: it was removed").arg(lastId);
+        }
+        return v;
+    }
+    const qint64 headId = h.value(0).toLongLong();
+    const QString headHash = h.value(1).toString();
+    if (lastId < headId) {
+        v.ok = false;
+        v.firstBadId = lastId + 1;
+        v.problem = QStringLiteral("the log ends at row %1 but its head records row %2: the newest %3 row(s) "
+                                   "were removed")
+                        .arg(lastId)
+                        .arg(headId)
+                        .arg(headId - lastId);
+    } else if (lastId > headId) {
+        v.ok = false;
+        v.firstBadId = headId + 1;
+        v.problem
+            = QStringLiteral("rows after %1, the head's row, were added without moving the head").arg(headId);
+    } else if (headHash != previous) {
+        v.ok = false;
+        v.firstBadId = lastId;
+        v.problem = QStringLiteral("its hash is not the one the log's head records");
     }
     return v;
 }

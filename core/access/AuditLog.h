@@ -18,15 +18,21 @@ struct AuditVerification
     qint64 records = 0;
     qint64 firstBadId = 0; ///< 0 when ok
     QString problem; ///< what is wrong with that row
+    QString headHash; ///< the newest row's hash (all zeros for an empty log): note it to compare later
 };
 
 /**
  * @brief The append-only audit log (table `audit_log`).
  *
  * Each row's hash covers its fields and the previous row's hash, so editing, inserting or
- * deleting a row anywhere but at the end breaks the chain and verify() names the row. The
- * SQLite triggers of the schema refuse UPDATE and DELETE as a second line. append() is meant to
- * run inside the same transaction as the change it records.
+ * deleting a row breaks the chain and verify() names the row; the head (table `audit_head`,
+ * the newest row's id and hash, written with every row) finds rows cut off the end. The SQLite
+ * triggers of the schema refuse UPDATE and DELETE as a second line. append() is meant to run
+ * inside the same transaction as the change it records.
+ *
+ * The chain has no key: it finds changes made by anyone who does not also recompute the hashes
+ * and the head. Against someone who can write the file and does, compare the head hash that
+ * verify() reports with one noted earlier (`audit verify` prints it).
  */
 class AuditLog
 {

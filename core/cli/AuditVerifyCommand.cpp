@@ -30,9 +30,14 @@ int AuditVerifyCommand::run(const QCommandLineParser &parser, const QStringList 
         out.document({{QStringLiteral("ok"), v->ok},
                       {QStringLiteral("records"), v->records},
                       {QStringLiteral("first_bad_id"), v->ok ? QJsonValue() : QJsonValue(v->firstBadId)},
-                      {QStringLiteral("problem"), v->ok ? QJsonValue() : QJsonValue(v->problem)}});
+                      {QStringLiteral("problem"), v->ok ? QJsonValue() : QJsonValue(v->problem)},
+                      {QStringLiteral("head_hash"), v->headHash}});
     } else if (v->ok) {
         out.text(QStringLiteral("audit log intact: %1 record(s), hash chain verified").arg(v->records));
+        out.text(
+            QStringLiteral("head hash %1 (note it: a later verify that shows another one after no change "
+                           "means the log was rewritten)")
+                .arg(v->headHash));
     }
     if (!v->ok)
         out.error(QStringLiteral("%1: audit log row %2 fails verification: %3")

@@ -25,6 +25,7 @@ std::vector<Migration> buildMigrations()
     m.push_back(access::AccessSchema::migration());
     m.push_back(profiles::ProfileStore::migration());
     m.push_back(live::TareStore::migration()); // 6 "live": keep after 5 (profiles)
+    m.push_back(access::AccessSchema::headMigration()); // 7 "audit head": after 4 (access)
 
     return m;
 }
