@@ -44,10 +44,16 @@ int CalibrateGenerateLoadingCommand::run(const QCommandLineParser &parser, const
     o.noiseV = parser.value(QStringLiteral("noise")).toDouble(&ok2);
     o.leverM = parser.value(QStringLiteral("lever-mm")).toDouble(&ok3) / 1000.0;
     o.levels = parser.value(QStringLiteral("levels")).toInt(&ok4);
-    if (!ok1 || !ok2 || !ok3 || !ok4 || o.noiseV < 0.0 || o.levels < 1) {
+    // A loading set is bench work: a few dozen load cases per direction at most, noise well
+    // inside the ADC's ±2.5 V, a lever no longer than a loading arm.
+    constexpr int kMaxLevels = 100;
+    constexpr double kMaxNoiseV = 2.5;
+    constexpr double kMaxLeverM = 1.0;
+    if (!ok1 || !ok2 || !ok3 || !ok4 || !(o.noiseV >= 0.0 && o.noiseV <= kMaxNoiseV) || o.levels < 1
+        || o.levels > kMaxLevels || !(o.leverM >= 0.0 && o.leverM <= kMaxLeverM)) {
         out.error(QStringLiteral(
             "calibrate generate-loading: --seed, --noise, --lever-mm, --levels must be numbers "
-            "(noise >= 0, levels >= 1)"));
+            "(noise 0…2.5 V, lever 0…1000 mm, levels 1…100)"));
         return kExitUsage;
     }
     auto cal = CalibrationDocument::loadFile(parser.value(QStringLiteral("calibration")));

@@ -3,6 +3,7 @@
 #include "calibration/Expected.h"
 #include "core/learning/PcdCapacity.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sc::core::learning {
@@ -93,6 +94,14 @@ std::vector<Error> TuningProfileValidator::validate(const TuningProfile &p,
 
     if (p.name.trimmed().isEmpty())
         c.fail(QStringLiteral("name"), QStringLiteral("must not be empty"));
+    else if (p.name.contains(QLatin1Char('@')))
+        c.fail(QStringLiteral("name"),
+               QStringLiteral("'%1' contains '@', which separates a name from its version (NAME@VERSION): "
+                              "the profile could not be named again")
+                   .arg(p.name));
+    else if (std::any_of(p.name.begin(), p.name.end(),
+                         [](QChar ch) { return ch.category() == QChar::Other_Control; }))
+        c.fail(QStringLiteral("name"), QStringLiteral("must not contain control characters"));
     if (p.version < 1)
         c.fail(QStringLiteral("version"), QStringLiteral("must be 1 or more (got %1)").arg(p.version));
 

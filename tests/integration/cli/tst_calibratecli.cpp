@@ -237,6 +237,42 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 1);
     }
 
+    void generateLoadingRefusesOptionsOutOfRange_data()
+    {
+        QTest::addColumn<QString>("option");
+        QTest::addColumn<QString>("value");
+        QTest::newRow("a million levels (929 MB and counting)") << "--levels"
+                                                                << "1000000";
+        QTest::newRow("zero levels") << "--levels"
+                                     << "0";
+        QTest::newRow("noise of 1e308 V (inf in the file)") << "--noise"
+                                                            << "1e308";
+        QTest::newRow("negative noise") << "--noise"
+                                        << "-0.1";
+        QTest::newRow("negative lever") << "--lever-mm"
+                                        << "-5";
+        QTest::newRow("lever of a kilometre") << "--lever-mm"
+                                              << "1e6";
+    }
+    void generateLoadingRefusesOptionsOutOfRange()
+    {
+        QFETCH(QString, option);
+        QFETCH(QString, value);
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("set.csv"));
+        const Run r
+            = cli({QStringLiteral("calibrate"), QStringLiteral("generate-loading"), csv,
+                   QStringLiteral("--calibration"), kData + "sensor_v2_calibration.json", option, value});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(option.mid(2).toUtf8()), r.err.constData());
+        QVERIFY(!QFile::exists(csv));
+        // In range, the same command writes the set.
+        const Run ok = cli({QStringLiteral("calibrate"), QStringLiteral("generate-loading"), csv,
+                            QStringLiteral("--calibration"), kData + "sensor_v2_calibration.json"});
+        QVERIFY2(ok.exitCode == 0, ok.err.constData());
+        QVERIFY(QFile::exists(csv));
+    }
+
     void acceptRefusesACalibrationThatCannotSeeEveryLoad()
     {
         // A zero coupling matrix reads every wrench as zero: the cell's force limits would never

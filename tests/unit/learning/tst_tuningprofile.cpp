@@ -299,6 +299,10 @@ private Q_SLOTS:
             << "0 or more";
         QTest::newRow("empty name") << "name" << QJsonValue(QStringLiteral(" ")) << "name"
                                     << "must not be empty";
+        QTest::newRow("name with @") << "name" << QJsonValue(QStringLiteral("bad/name@1")) << "name"
+                                     << "NAME@VERSION";
+        QTest::newRow("name with a newline") << "name" << QJsonValue(QStringLiteral("a\nb")) << "name"
+                                             << "control characters";
         QTest::newRow("version 0") << "version" << QJsonValue(0) << "version"
                                    << "1 or more";
         QTest::newRow("missing field") << "increments.z_mm" << none << "increments.z_mm"
