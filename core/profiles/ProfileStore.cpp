@@ -200,9 +200,12 @@ Expected<StoredProfileInfo> ProfileStore::activate(const QString &name, std::opt
 {
     if (auto ok = by.require(access::Permission::ActivateProfile); !ok)
         return ok.error();
-    auto target = get(name, version);
+    // The built-in thesis default (when nothing is stored under its name) is activated by
+    // clearing every stored profile's flag: it is what runs when none is active.
+    auto target = getOrBuiltIn(name, version);
     if (!target)
         return target.error();
+    const bool builtIn = target->info.builtIn;
     auto leases = BatchLock::liveLeases(m_db, m_cell);
     if (!leases)
         return leases.error();
@@ -233,12 +236,15 @@ Expected<StoredProfileInfo> ProfileStore::activate(const QString &name, std::opt
         q.addBindValue(m_cell);
         if (!q.exec())
             return makeError(QStringLiteral("cannot clear the active flag: ") + q.lastError().text());
-        q.prepare(QStringLiteral("UPDATE tuning_profiles SET is_active = 1 WHERE id = ?"));
-        q.addBindValue(info.id);
-        if (!q.exec())
-            return makeError(QStringLiteral("cannot activate the profile: ") + q.lastError().text());
-        auto audit = access::AuditLog::append(db, by, QStringLiteral("profile.activate"),
-                                              QStringLiteral("cell %1").arg(m_cell), before, describe(info));
+        if (!builtIn) {
+            q.prepare(QStringLiteral("UPDATE tuning_profiles SET is_active = 1 WHERE id = ?"));
+            q.addBindValue(info.id);
+            if (!q.exec())
+                return makeError(QStringLiteral("cannot activate the profile: ") + q.lastError().text());
+        }
+        auto audit = access::AuditLog::append(
+            db, by, QStringLiteral("profile.activate"), QStringLiteral("cell %1").arg(m_cell), before,
+            builtIn ? QStringLiteral("thesis default (built in)") : describe(info));
         if (!audit)
             return audit.error();
         return {};

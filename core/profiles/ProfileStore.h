@@ -71,14 +71,14 @@ public:
     calibration::Expected<std::vector<StoredProfileInfo>> list() const;
     /// @brief Version @p version of @p name, or its latest version when none is given.
     calibration::Expected<StoredProfile> get(const QString &name, std::optional<int> version = {}) const;
-    /// @brief Makes version @p version (latest when none) of @p name the cell's active profile.
-    /// Refused while a batch holds a live BatchLock on this cell.
+    /// @brief Makes version @p version (latest when none) of @p name the cell's active profile;
+    /// the built-in thesis default's name (nothing stored under it) goes back to it. Refused
+    /// while a batch holds a live BatchLock on this cell.
     calibration::Expected<StoredProfileInfo> activate(const QString &name, std::optional<int> version,
                                                       const access::Session &by);
     /// @brief As get(), and the built-in thesis default (info.builtIn) when @p name is its name,
     /// @p version is none or its version, and nothing is stored under that name: so that it can
-    /// be shown, diffed and used as a base like a stored profile (it is never activated: it is
-    /// what runs when nothing is).
+    /// be shown, diffed, activated (activate()) and used as a base like a stored profile.
     calibration::Expected<StoredProfile> getOrBuiltIn(const QString &name,
                                                       std::optional<int> version = {}) const;
     /// @brief The active profile; the built-in thesis default (info.builtIn) when none is active.

@@ -136,6 +136,16 @@ private Q_SLOTS:
             activeRows += i.active ? 1 : 0;
         QCOMPARE(activeRows, 1);
 
+        // And back to the built-in thesis default, by its name: no stored profile stays active.
+        const QString thesis = ProfileStore::builtIn().info.name;
+        auto back = store.activate(thesis, std::nullopt, engineer());
+        QVERIFY2(back, qPrintable(back ? QString() : back.error().toString()));
+        QVERIFY(back->builtIn);
+        QVERIFY(store.active()->info.builtIn);
+        for (const auto &i : *store.list())
+            QVERIFY(!i.active);
+        QVERIFY(store.activate(QStringLiteral("line-3"), std::nullopt, engineer())); // as before
+
         // Another cell in the same database keeps its own active profile.
         ProfileStore other(*m_db, QStringLiteral("cell-2"));
         QVERIFY(other.active()->info.builtIn);
