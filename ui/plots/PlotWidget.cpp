@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 
 namespace sc::ui::plots {
 
@@ -29,9 +30,11 @@ using calibration::Expected;
 using calibration::makeError;
 
 // A colour-blind friendly categorical palette (Okabe–Ito), so that series stay apart in print.
-const QColor kPalette[] = {QColor(0x00, 0x72, 0xB2), QColor(0xE6, 0x9F, 0x00), QColor(0x00, 0x9E, 0x73),
-                           QColor(0xCC, 0x79, 0xA7), QColor(0x56, 0xB4, 0xE9), QColor(0xD5, 0x5E, 0x00),
-                           QColor(0xF0, 0xE4, 0x42), QColor(0x00, 0x00, 0x00)};
+// Its yellow is left out: on white it is all but invisible, worst of all over a dashed reference
+// line. The paler orange and sky blue come last, when the strong colours are taken.
+const QColor kPalette[]
+    = {QColor(0x00, 0x72, 0xB2), QColor(0xD5, 0x5E, 0x00), QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
+       QColor(0x00, 0x00, 0x00), QColor(0xE6, 0x9F, 0x00), QColor(0x56, 0xB4, 0xE9)};
 constexpr int kPaletteSize = int(sizeof(kPalette) / sizeof(kPalette[0]));
 const QColor kOutlierColor(0xD0, 0x10, 0x10);
 const QColor kReferenceColor(0x70, 0x70, 0x70);
@@ -40,13 +43,20 @@ constexpr double kLineWidth = 1.5;
 constexpr double kScatterSize = 8.0;
 constexpr double kOutlierSize = 15.0;
 constexpr double kMinPointSize = 10.0;
+constexpr int kMinViewWidth = 160;
+constexpr int kMinViewHeight = 120;
 // Before the chart has been laid out its plot area is empty; decimate for a typical width.
 constexpr int kFallbackColumns = 640;
 
 struct SeriesEntry
 {
     SeriesStyle style = SeriesStyle::Line;
+    QColor colour;
     QXYSeries *xy = nullptr; // Line, Scatter, Outlier
+    // Line: the pieces after the first of a series with gaps, created when first needed and
+    // kept (cleared) so that a live plot does not create series at every update.
+    std::vector<QLineSeries *> pieces;
+    QList<QList<QPointF>> segments; // Line: as given, one list per piece
     QAreaSeries *area = nullptr; // Histogram
     QLineSeries *upper = nullptr; // Histogram outline
     QLineSeries *lower = nullptr; // Histogram baseline
@@ -94,6 +104,15 @@ struct Bounds
     bool hasY() const { return y0 <= y1; }
 };
 
+/// The legend swatch of outlier markers: the see-through fill of the marker on the plot (its
+/// red outline is the marker's pen).
+QBrush legendBrushFor(const QColor &c)
+{
+    QColor fill = c;
+    fill.setAlpha(50);
+    return QBrush(fill);
+}
+
 /// Widens an empty or zero-width span so that the axis stays usable, then adds the margin.
 void padSpan(double &lo, double &hi, double marginFraction)
 {
@@ -108,24 +127,44 @@ void padSpan(double &lo, double &hi, double marginFraction)
     hi += margin;
 }
 
-/// Rounds a span outwards to a 1-2-5 step of about six intervals, so that tick labels read well.
-int niceSpan(double &lo, double &hi)
+/// Rounds a span outwards to a 1-2-5 step of at most @p intervals intervals, so that tick labels
+/// read well; with @p integer the step is a whole number (counts). Returns the step.
+double niceSpan(double &lo, double &hi, int intervals = 6, bool integer = false)
 {
     const double span = hi - lo;
     if (!(span > 0.0) || !std::isfinite(span))
-        return 5;
-    const double raw = span / 6.0;
+        return 0.0;
+    const double raw = span / std::max(1, intervals);
     const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
     double step = magnitude;
     for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
         step = m * magnitude;
-        if (step >= raw)
+        if (integer && std::abs(step - std::round(step)) > 1e-9)
+            continue; // 2.5 below 10, any fraction below 1
+        // The outward rounding may add an interval at each end: check what it really gives.
+        const double l = std::floor(lo / step + 1e-9) * step;
+        const double h = std::ceil(hi / step - 1e-9) * step;
+        if (step >= raw && std::lround((h - l) / step) <= std::max(1, intervals))
             break;
     }
+    if (integer)
+        step = std::max(1.0, std::round(step));
     // A small tolerance keeps a bound that is already on a step where it is.
     lo = std::floor(lo / step + 1e-9) * step;
     hi = std::ceil(hi / step - 1e-9) * step;
-    return int(std::lround((hi - lo) / step)) + 1;
+    return step;
+}
+
+/// A label format with as many decimals as @p step needs (none for whole steps), so that 5, 10,
+/// 15 do not read 5.0, 10.0, 15.0 and 2.5 is not rounded to 3.
+QString labelFormatFor(double step)
+{
+    int decimals = 0;
+    while (decimals < 6
+           && std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals)))
+               > 1e-6 * std::pow(10.0, decimals))
+        ++decimals;
+    return QStringLiteral("%.%1f").arg(decimals);
 }
 
 } // namespace
@@ -140,6 +179,8 @@ struct PlotWidget::Private
     QStringList order;
     std::map<QString, ReferenceLine> references;
     bool autoRange = false;
+    bool integerX = false;
+    bool integerY = false;
     int nextColour = 0;
     int lastColumns = 0;
     double lineWidth = kLineWidth;
@@ -149,6 +190,11 @@ struct PlotWidget::Private
         chart->addSeries(s);
         s->attachAxis(xAxis);
         s->attachAxis(yAxis);
+    }
+
+    QAbstractSeries *main(const SeriesEntry &e) const
+    {
+        return e.xy ? static_cast<QAbstractSeries *>(e.xy) : e.area;
     }
 
     void hideLegendMarker(QAbstractSeries *s)
@@ -209,7 +255,9 @@ PlotWidget::PlotWidget(const QString &objectName, QWidget *parent)
     d->view = new QChartView(d->chart, this); // the view owns the chart
     d->view->setObjectName(objectName + QStringLiteral("View"));
     d->view->setRenderHint(QPainter::Antialiasing);
-    d->view->setMinimumSize(240, 160);
+    // Small: a panel sets the minimum its plots need (three across beside a form need less than
+    // one alone); this only keeps the chart drawable.
+    d->view->setMinimumSize(kMinViewWidth, kMinViewHeight);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -331,10 +379,78 @@ void PlotWidget::fitRangesToData(double marginFraction, bool niceNumbers)
             keepSign(b.y0, b.y1, y0, y1);
     }
     if (niceNumbers) {
-        d->xAxis->setTickCount(niceSpan(x0, x1));
-        d->yAxis->setTickCount(niceSpan(y0, y1));
+        for (auto [axis, lo, hi, integer] :
+             {std::tuple {d->xAxis, &x0, &x1, d->integerX}, std::tuple {d->yAxis, &y0, &y1, d->integerY}}) {
+            if (const double step = niceSpan(*lo, *hi, 6, integer); step > 0.0) {
+                axis->setTickType(QValueAxis::TicksFixed);
+                axis->setTickCount(int(std::lround((*hi - *lo) / step)) + 1);
+                axis->setLabelFormat(labelFormatFor(step));
+            }
+        }
     }
     applyRanges(x0, x1, y0, y1);
+}
+
+void PlotWidget::setNiceXRange(double min, double max, int maxIntervals)
+{
+    applyNiceRange(Qt::Horizontal, min, max, maxIntervals);
+}
+
+void PlotWidget::setNiceYRange(double min, double max, int maxIntervals)
+{
+    applyNiceRange(Qt::Vertical, min, max, maxIntervals);
+}
+
+void PlotWidget::applyNiceRange(Qt::Orientation axis, double min, double max, int maxIntervals)
+{
+    if (!(max > min) || !std::isfinite(min) || !std::isfinite(max))
+        return;
+    const bool horizontal = axis == Qt::Horizontal;
+    const double step = niceSpan(min, max, maxIntervals, horizontal ? d->integerX : d->integerY);
+    QValueAxis *a = horizontal ? d->xAxis : d->yAxis;
+    if (step > 0.0) {
+        a->setTickType(QValueAxis::TicksFixed);
+        a->setTickCount(int(std::lround((max - min) / step)) + 1);
+        a->setLabelFormat(labelFormatFor(step));
+    }
+    horizontal ? setXRange(min, max) : setYRange(min, max);
+}
+
+void PlotWidget::setTickInterval(Qt::Orientation axis, double interval)
+{
+    if (!(interval > 0.0) || !std::isfinite(interval))
+        return;
+    QValueAxis *a = axis == Qt::Horizontal ? d->xAxis : d->yAxis;
+    a->setTickType(QValueAxis::TicksDynamic);
+    a->setTickAnchor(0.0);
+    a->setTickInterval(interval);
+    a->setLabelFormat(labelFormatFor(interval));
+}
+
+double PlotWidget::niceStep(double rough)
+{
+    if (!(rough > 0.0) || !std::isfinite(rough))
+        return 0.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
+    for (double m : {1.0, 2.0, 2.5, 5.0})
+        if (m * magnitude >= rough * (1.0 - 1e-9))
+            return m * magnitude;
+    return 10.0 * magnitude;
+}
+
+void PlotWidget::setIntegerTicks(Qt::Orientation axis, bool on)
+{
+    (axis == Qt::Horizontal ? d->integerX : d->integerY) = on;
+}
+
+QString PlotWidget::labelFormat(Qt::Orientation axis) const
+{
+    return (axis == Qt::Horizontal ? d->xAxis : d->yAxis)->labelFormat();
+}
+
+int PlotWidget::tickCount(Qt::Orientation axis) const
+{
+    return (axis == Qt::Horizontal ? d->xAxis : d->yAxis)->tickCount();
 }
 
 void PlotWidget::applyRanges(double x0, double x1, double y0, double y1)
@@ -356,16 +472,22 @@ void PlotWidget::setLegendVisible(bool visible)
     d->chart->legend()->setVisible(visible);
 }
 
+QColor PlotWidget::paletteColour(int index)
+{
+    return kPalette[((index % kPaletteSize) + kPaletteSize) % kPaletteSize];
+}
+
 bool PlotWidget::addSeries(const QString &name, SeriesStyle style, const QColor &color)
 {
     if (d->series.count(name) || d->references.count(name))
         return false;
     QColor c = color;
     if (!c.isValid())
-        c = style == SeriesStyle::Outlier ? kOutlierColor : kPalette[d->nextColour++ % kPaletteSize];
+        c = style == SeriesStyle::Outlier ? kOutlierColor : paletteColour(d->nextColour++);
 
     SeriesEntry entry;
     entry.style = style;
+    entry.colour = c;
     switch (style) {
     case SeriesStyle::Line: {
         auto *line = new QLineSeries;
@@ -412,9 +534,53 @@ bool PlotWidget::addSeries(const QString &name, SeriesStyle style, const QColor 
     s->setName(name);
     s->setObjectName(name);
     d->attach(s);
+    if (style == SeriesStyle::Outlier) {
+        // The default legend marker is a filled square of the brush, which is all but white
+        // here: draw it like the marker on the plot, a red outline round a pale fill.
+        for (QLegendMarker *marker : d->chart->legend()->markers(s)) {
+            marker->setPen(QPen(c, 2.0));
+            marker->setBrush(legendBrushFor(c));
+        }
+    }
     d->series.emplace(name, entry);
     d->order << name;
     return true;
+}
+
+QColor PlotWidget::seriesColour(const QString &name) const
+{
+    auto it = d->series.find(name);
+    return it == d->series.end() ? QColor() : it->second.colour;
+}
+
+QBrush PlotWidget::legendBrush(const QString &name) const
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return {};
+    const auto markers = d->chart->legend()->markers(d->main(it->second));
+    return markers.isEmpty() ? QBrush() : markers.first()->brush();
+}
+
+QPen PlotWidget::legendPen(const QString &name) const
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return {};
+    const auto markers = d->chart->legend()->markers(d->main(it->second));
+    return markers.isEmpty() ? QPen() : markers.first()->pen();
+}
+
+void PlotWidget::setSeriesPenStyle(const QString &name, Qt::PenStyle style)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end() || it->second.style != SeriesStyle::Line)
+        return;
+    QPen pen = it->second.xy->pen();
+    pen.setStyle(style);
+    it->second.xy->setPen(pen);
+    for (QLineSeries *piece : it->second.pieces)
+        piece->setPen(pen);
 }
 
 bool PlotWidget::hasSeries(const QString &name) const
@@ -427,11 +593,19 @@ void PlotWidget::removeSeries(const QString &name)
     auto it = d->series.find(name);
     if (it == d->series.end())
         return;
-    QAbstractSeries *s = it->second.xy ? static_cast<QAbstractSeries *>(it->second.xy) : it->second.area;
+    QAbstractSeries *s = d->main(it->second);
     d->chart->removeSeries(s);
     delete s;
+    for (QLineSeries *piece : it->second.pieces) {
+        d->chart->removeSeries(piece);
+        delete piece;
+    }
     d->series.erase(it);
     d->order.removeAll(name);
+    // Series removed and added again (a panel switching what it compares) take the same colours
+    // as the first time, instead of walking on through the palette.
+    if (d->series.empty())
+        d->nextColour = 0;
 }
 
 QStringList PlotWidget::seriesNames() const
@@ -444,10 +618,12 @@ void PlotWidget::setSeriesVisible(const QString &name, bool visible)
     auto it = d->series.find(name);
     if (it == d->series.end())
         return;
-    QAbstractSeries *s = it->second.xy ? static_cast<QAbstractSeries *>(it->second.xy) : it->second.area;
+    QAbstractSeries *s = d->main(it->second);
     s->setVisible(visible);
     for (QLegendMarker *marker : d->chart->legend()->markers(s))
         marker->setVisible(visible);
+    for (QLineSeries *piece : it->second.pieces)
+        piece->setVisible(visible);
 }
 
 void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points)
@@ -456,6 +632,7 @@ void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points
     if (it == d->series.end() || it->second.style == SeriesStyle::Histogram)
         return;
     it->second.raw = points;
+    it->second.segments = {points};
     if (d->autoRange) {
         const double x0 = xMin(), x1 = xMax();
         fitRangesToData();
@@ -463,6 +640,40 @@ void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points
             return; // the range change re-decimated every series already
     }
     refreshDisplayed(name);
+}
+
+void PlotWidget::setSeriesSegments(const QString &name, const QList<QList<QPointF>> &segments)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end() || it->second.style != SeriesStyle::Line)
+        return;
+    SeriesEntry &entry = it->second;
+    entry.segments.clear();
+    entry.raw.clear();
+    for (const QList<QPointF> &segment : segments) {
+        if (segment.isEmpty())
+            continue;
+        entry.segments << segment;
+        entry.raw << segment;
+    }
+    if (d->autoRange) {
+        const double x0 = xMin(), x1 = xMax();
+        fitRangesToData();
+        if (x0 != xMin() || x1 != xMax())
+            return;
+    }
+    refreshDisplayed(name);
+}
+
+int PlotWidget::segmentCount(const QString &name) const
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end() || !it->second.xy)
+        return 0;
+    int n = it->second.xy->count() > 0 ? 1 : 0;
+    for (const QLineSeries *piece : it->second.pieces)
+        n += piece->count() > 0 ? 1 : 0;
+    return n;
 }
 
 Expected<void> PlotWidget::setHistogram(const QString &name, const QList<double> &binEdges,
@@ -519,13 +730,21 @@ QList<QPointF> PlotWidget::displayedData(const QString &name) const
     auto it = d->series.find(name);
     if (it == d->series.end())
         return {};
-    return it->second.xy ? it->second.xy->points() : it->second.upper->points();
+    if (!it->second.xy)
+        return it->second.upper->points();
+    QList<QPointF> out = it->second.xy->points();
+    for (const QLineSeries *piece : it->second.pieces)
+        out << piece->points();
+    return out;
 }
 
 void PlotWidget::clearData()
 {
     for (auto &[name, entry] : d->series) {
         entry.raw.clear();
+        entry.segments.clear();
+        for (QLineSeries *piece : entry.pieces)
+            piece->clear();
         entry.edges.clear();
         entry.counts.clear();
         if (entry.xy)
@@ -549,11 +768,15 @@ void PlotWidget::setReferenceLine(const QString &name, Qt::Orientation orientati
         ref.series->setObjectName(name);
         d->attach(ref.series);
         it = d->references.emplace(name, ref).first;
+        // Data on a reference line (a success rate of 1 on the line at 1) must stay visible.
+        raiseDataSeries();
     }
     ReferenceLine &ref = it->second;
     ref.orientation = orientation;
     ref.value = value;
-    QPen pen(color.isValid() ? color : kReferenceColor, 1.5, Qt::DashLine);
+    // As wide as the data lines: a 1.5 px dash drawn aliased comes out 1 or 2 px depending on
+    // where the line falls, so two thresholds of one plot would look different.
+    QPen pen(color.isValid() ? color : kReferenceColor, d->lineWidth, Qt::DashLine);
     pen.setCosmetic(true);
     ref.series->setPen(pen);
     ref.series->setName(label.isEmpty() ? name : label);
@@ -582,6 +805,48 @@ bool PlotWidget::hasReferenceLine(const QString &name) const
     return d->references.count(name) > 0;
 }
 
+double PlotWidget::referenceLineWidth(const QString &name) const
+{
+    auto it = d->references.find(name);
+    return it == d->references.end() ? 0.0 : it->second.series->pen().widthF();
+}
+
+QStringList PlotWidget::paintOrder() const
+{
+    // Items of one kind are painted in the order they were added to the chart.
+    QStringList out;
+    for (QAbstractSeries *s : d->chart->series())
+        if (!s->objectName().isEmpty() && !out.contains(s->objectName()))
+            out << s->objectName();
+    return out;
+}
+
+void PlotWidget::raiseDataSeries()
+{
+    for (const QString &name : std::as_const(d->order)) {
+        SeriesEntry &entry = d->series.at(name);
+        if (entry.style == SeriesStyle::Histogram)
+            continue; // bars are filled: the edges drawn on them must stay on top
+        QAbstractSeries *s = d->main(entry);
+        const bool visible = s->isVisible();
+        d->chart->removeSeries(s);
+        d->attach(s);
+        s->setVisible(visible);
+        for (QLegendMarker *marker : d->chart->legend()->markers(s)) {
+            marker->setVisible(visible);
+            if (entry.style == SeriesStyle::Outlier) {
+                marker->setPen(QPen(entry.colour, 2.0));
+                marker->setBrush(legendBrushFor(entry.colour));
+            }
+        }
+        for (QLineSeries *piece : entry.pieces) {
+            d->chart->removeSeries(piece);
+            d->attach(piece);
+            d->hideLegendMarker(piece);
+        }
+    }
+}
+
 void PlotWidget::refreshReferenceLines()
 {
     for (auto &[name, ref] : d->references) {
@@ -604,10 +869,29 @@ void PlotWidget::refreshDisplayed(const QString &name)
     if (it == d->series.end() || !it->second.xy)
         return;
     SeriesEntry &entry = it->second;
-    if (entry.style == SeriesStyle::Line)
-        entry.xy->replace(LineDecimator::minMax(entry.raw, xMin(), xMax(), plotColumns()));
-    else
+    if (entry.style != SeriesStyle::Line) {
         entry.xy->replace(entry.raw);
+        return;
+    }
+    const int columns = plotColumns();
+    const auto decimated = [&](qsizetype i) {
+        return i < entry.segments.size() ? LineDecimator::minMax(entry.segments[i], xMin(), xMax(), columns)
+                                         : QList<QPointF> {};
+    };
+    entry.xy->replace(decimated(0));
+    for (qsizetype i = 1; i < std::max<qsizetype>(entry.segments.size(), qsizetype(entry.pieces.size()) + 1);
+         ++i) {
+        if (std::size_t(i - 1) >= entry.pieces.size()) {
+            auto *piece = new QLineSeries;
+            piece->setPen(entry.xy->pen());
+            piece->setVisible(entry.xy->isVisible());
+            piece->setObjectName(name);
+            d->attach(piece);
+            d->hideLegendMarker(piece);
+            entry.pieces.push_back(piece);
+        }
+        entry.pieces[std::size_t(i - 1)]->replace(decimated(i));
+    }
 }
 
 void PlotWidget::refreshAllDisplayed()
@@ -650,6 +934,13 @@ void PlotWidget::setLineWidth(double px)
         QPen pen = entry.xy->pen();
         pen.setWidthF(px);
         entry.xy->setPen(pen);
+        for (QLineSeries *piece : entry.pieces)
+            piece->setPen(pen);
+    }
+    for (auto &[name, ref] : d->references) {
+        QPen pen = ref.series->pen();
+        pen.setWidthF(px);
+        ref.series->setPen(pen);
     }
 }
 

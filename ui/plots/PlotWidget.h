@@ -3,8 +3,10 @@
 #include "calibration/Expected.h"
 #include "ui/plots/SeriesStyle.h"
 
+#include <QBrush>
 #include <QColor>
 #include <QList>
+#include <QPen>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
@@ -46,6 +48,22 @@ public:
     void setXRange(double min, double max);
     /// @brief Fixes the y range (switches auto ranging off). Ignored when @p max <= @p min.
     void setYRange(double min, double max);
+    /// @brief Fixes the x range to [@p min, @p max] rounded outwards to a 1-2-5 step of at most
+    /// @p maxIntervals ticks, with labels of as many decimals as the step needs.
+    void setNiceXRange(double min, double max, int maxIntervals = 6);
+    /// @brief As setNiceXRange(), for y.
+    void setNiceYRange(double min, double max, int maxIntervals = 6);
+    /// @brief Ticks every @p interval on @p axis, on multiples of it (0 included), whatever the
+    /// range: the range can then end between ticks, and the end labels do not stick out.
+    void setTickInterval(Qt::Orientation axis, double interval);
+    /// @brief The smallest 1-2-2.5-5 × 10^n step not below @p rough (0 for a non-positive one).
+    static double niceStep(double rough);
+    /// @brief Whole-number ticks (counts): nice ranges and fits never step below 1 on that axis.
+    void setIntegerTicks(Qt::Orientation axis, bool on);
+    /// @brief The printf-style tick label format of an axis (Qt::Horizontal: x).
+    QString labelFormat(Qt::Orientation axis) const;
+    /// @brief The number of ticks of an axis, bounds included.
+    int tickCount(Qt::Orientation axis) const;
     double xMin() const;
     double xMax() const;
     double yMin() const;
@@ -61,15 +79,26 @@ public:
     /// @brief Antialiased painting of lines and markers (on by default: exports and static
     /// charts). Live plots turn it off: at 30 Hz it is most of the painting's cost.
     void setAntialiased(bool on);
-    /// @brief Pen width (px) of the line series, those added already and later (default 1.5).
-    /// A 1 px aliased line is drawn without the stroker that wider pens need.
+    /// @brief Pen width (px) of the line series and reference lines, those added already and
+    /// later (default 1.5). A 1 px aliased line is drawn without the stroker that wider pens need.
     void setLineWidth(double px);
     bool antialiased() const;
     double lineWidth() const;
 
+    /// @brief Colour @p index of the palette the plots pick from (it wraps around), so that a
+    /// panel can give one thing the same colour on every plot.
+    static QColor paletteColour(int index);
     /// @brief Adds an empty series; false when @p name exists already. An invalid @p color
-    /// picks the next colour of the palette (outliers default to red).
+    /// picks the next colour of the palette (outliers default to red); the palette starts
+    /// again once every series has been removed.
     bool addSeries(const QString &name, SeriesStyle style, const QColor &color = {});
+    /// @brief The colour a series is drawn with (invalid for unknown names).
+    QColor seriesColour(const QString &name) const;
+    /// @brief The legend marker of a series draws like its points (outliers: a hollow square).
+    QBrush legendBrush(const QString &name) const;
+    QPen legendPen(const QString &name) const;
+    /// @brief Dashes or dots a line series (Qt::SolidLine by default).
+    void setSeriesPenStyle(const QString &name, Qt::PenStyle style);
     bool hasSeries(const QString &name) const;
     void removeSeries(const QString &name);
     QStringList seriesNames() const;
@@ -84,9 +113,14 @@ public:
     /// decreasing edges or a series that is not a histogram.
     calibration::Expected<void> setHistogram(const QString &name, const QList<double> &binEdges,
                                              const QList<double> &counts);
+    /// @brief Replaces the points of line series @p name with separate pieces: no line joins
+    /// the end of one piece to the start of the next (a gap in the data stays a gap).
+    void setSeriesSegments(const QString &name, const QList<QList<QPointF>> &segments);
+    /// @brief How many separate pieces line series @p name is drawn as (0: no points).
+    int segmentCount(const QString &name) const;
     /// @brief The points last given to the series (before decimation).
     QList<QPointF> seriesData(const QString &name) const;
-    /// @brief The points the chart holds now (after decimation).
+    /// @brief The points the chart holds now (after decimation; pieces one after the other).
     QList<QPointF> displayedData(const QString &name) const;
     /// @brief Empties every series (the series and reference lines stay).
     void clearData();
@@ -97,6 +131,10 @@ public:
                           const QColor &color = {}, const QString &label = {});
     void removeReferenceLine(const QString &name);
     bool hasReferenceLine(const QString &name) const;
+    /// @brief The pen width (px) a reference line is drawn with (0 for unknown names).
+    double referenceLineWidth(const QString &name) const;
+    /// @brief Series and reference line names in the order they are painted, bottom first.
+    QStringList paintOrder() const;
 
     /// @brief Pixel columns of the plot area (the decimation width).
     int plotColumns() const;
@@ -119,6 +157,8 @@ private:
     void refreshAllDisplayed();
     void refreshReferenceLines();
     void applyRanges(double x0, double x1, double y0, double y1);
+    void applyNiceRange(Qt::Orientation axis, double min, double max, int maxIntervals);
+    void raiseDataSeries();
 
     std::unique_ptr<Private> d;
 };

@@ -30,6 +30,13 @@ private Q_SLOTS:
     void exportsPngAndSvg();
     void exportToMissingFolderFails();
     void antialiasingAndLineWidth();
+    void segmentsLeaveGapsOpen();
+    void niceRangesAndWholeNumberLabels();
+    void removedSeriesTakeTheirColoursAgain();
+    void paletteHasNoPaleYellow();
+    void outlierLegendLooksLikeTheMarker();
+    void dataIsDrawnOverReferenceLines();
+    void referenceLinesFollowTheLineWidth();
 
 private:
     static QList<QPointF> noisyRamp(int count);
@@ -281,6 +288,112 @@ void TestPlotWidget::antialiasingAndLineWidth()
     QVERIFY(plot.addSeries(QStringLiteral("after"), SeriesStyle::Line));
     plot.setSeriesData(QStringLiteral("after"), {QPointF(0.0, 0.0), QPointF(1.0, 1.0)});
     QCOMPARE(plot.seriesData(QStringLiteral("after")).size(), 2);
+}
+
+void TestPlotWidget::segmentsLeaveGapsOpen()
+{
+    PlotWidget plot(QStringLiteral("segments"));
+    plot.resize(400, 300);
+    plot.show();
+    QVERIFY(plot.addSeries(QStringLiteral("s"), SeriesStyle::Line));
+    plot.setXRange(0.0, 10.0);
+    plot.setSeriesSegments(QStringLiteral("s"),
+                           {{QPointF(0, 1), QPointF(1, 2)}, {QPointF(5, 3), QPointF(6, 4)}});
+    QCOMPARE(plot.segmentCount(QStringLiteral("s")), 2);
+    QCOMPARE(plot.seriesData(QStringLiteral("s")).size(), 4);
+    QCOMPARE(plot.displayedData(QStringLiteral("s")).size(), 4);
+    // Fewer pieces later: the spare one is emptied, not drawn with old points.
+    plot.setSeriesSegments(QStringLiteral("s"), {{QPointF(0, 1), QPointF(6, 4)}});
+    QCOMPARE(plot.segmentCount(QStringLiteral("s")), 1);
+    plot.setSeriesData(QStringLiteral("s"), {QPointF(0, 1), QPointF(1, 1)});
+    QCOMPARE(plot.segmentCount(QStringLiteral("s")), 1);
+    plot.clearData();
+    QCOMPARE(plot.segmentCount(QStringLiteral("s")), 0);
+}
+
+void TestPlotWidget::niceRangesAndWholeNumberLabels()
+{
+    PlotWidget plot(QStringLiteral("nice"));
+    plot.setIntegerTicks(Qt::Vertical, true);
+    plot.setNiceYRange(0.0, 519.2, 4);
+    QCOMPARE(plot.yMin(), 0.0);
+    QCOMPARE(plot.yMax(), 600.0); // 0, 200, 400, 600: not 519.2 in steps of 129.8
+    QCOMPARE(plot.tickCount(Qt::Vertical), 4);
+    QCOMPARE(plot.labelFormat(Qt::Vertical), QStringLiteral("%.0f"));
+    plot.setNiceXRange(0.0, 20.0);
+    QCOMPARE(plot.xMax(), 20.0);
+    QCOMPARE(plot.labelFormat(Qt::Horizontal), QStringLiteral("%.0f")); // 5, 10, not 5.0, 10.0
+    plot.setNiceXRange(-0.78, 0.78, 4);
+    QCOMPARE(plot.labelFormat(Qt::Horizontal), QStringLiteral("%.1f"));
+    // Whole-number ticks never step by 2.5 or a fraction.
+    plot.setNiceYRange(30.0, 40.0, 6);
+    const double step = (plot.yMax() - plot.yMin()) / (plot.tickCount(Qt::Vertical) - 1);
+    QCOMPARE(step, std::round(step));
+    QCOMPARE(PlotWidget::niceStep(6.0), 10.0);
+    QCOMPARE(PlotWidget::niceStep(0.39), 0.5);
+    QCOMPARE(PlotWidget::niceStep(2.1), 2.5);
+}
+
+void TestPlotWidget::removedSeriesTakeTheirColoursAgain()
+{
+    PlotWidget plot(QStringLiteral("colours"));
+    plot.addSeries(QStringLiteral("a"), SeriesStyle::Line);
+    plot.addSeries(QStringLiteral("b"), SeriesStyle::Line);
+    const QColor a = plot.seriesColour(QStringLiteral("a"));
+    const QColor b = plot.seriesColour(QStringLiteral("b"));
+    QVERIFY(a != b);
+    for (int round = 0; round < 3; ++round) {
+        plot.removeSeries(QStringLiteral("a"));
+        plot.removeSeries(QStringLiteral("b"));
+        plot.addSeries(QStringLiteral("a"), SeriesStyle::Line);
+        plot.addSeries(QStringLiteral("b"), SeriesStyle::Line);
+        QCOMPARE(plot.seriesColour(QStringLiteral("a")), a);
+        QCOMPARE(plot.seriesColour(QStringLiteral("b")), b);
+    }
+}
+
+void TestPlotWidget::paletteHasNoPaleYellow()
+{
+    for (int i = 0; i < 16; ++i) {
+        const QColor c = PlotWidget::paletteColour(i);
+        // Luminance of a line on white: the Okabe–Ito yellow (#F0E442) is about 0.86.
+        const double luminance = 0.2126 * c.redF() + 0.7152 * c.greenF() + 0.0722 * c.blueF();
+        QVERIFY2(luminance < 0.7, qPrintable(c.name()));
+    }
+}
+
+void TestPlotWidget::outlierLegendLooksLikeTheMarker()
+{
+    PlotWidget plot(QStringLiteral("outliers"));
+    plot.setReferenceLine(QStringLiteral("zero"), Qt::Horizontal, 0.0); // re-adds the series
+    QVERIFY(plot.addSeries(QStringLiteral("Outliers"), SeriesStyle::Outlier));
+    plot.setReferenceLine(QStringLiteral("one"), Qt::Horizontal, 1.0);
+    const QBrush brush = plot.legendBrush(QStringLiteral("Outliers"));
+    QCOMPARE(brush.color().rgb(), plot.seriesColour(QStringLiteral("Outliers")).rgb());
+    QVERIFY(brush.color().alpha() < 255); // the see-through fill, as on the plot
+    const QPen pen = plot.legendPen(QStringLiteral("Outliers")); // and the red outline
+    QCOMPARE(pen.color(), plot.seriesColour(QStringLiteral("Outliers")));
+    QCOMPARE(pen.widthF(), 2.0);
+}
+
+void TestPlotWidget::dataIsDrawnOverReferenceLines()
+{
+    PlotWidget plot(QStringLiteral("order"));
+    plot.addSeries(QStringLiteral("rate"), SeriesStyle::Line);
+    plot.setReferenceLine(QStringLiteral("one"), Qt::Horizontal, 1.0);
+    const QStringList order = plot.paintOrder();
+    QVERIFY2(order.indexOf(QStringLiteral("rate")) > order.indexOf(QStringLiteral("one")),
+             qPrintable(order.join(QStringLiteral(", "))));
+}
+
+void TestPlotWidget::referenceLinesFollowTheLineWidth()
+{
+    PlotWidget plot(QStringLiteral("widths"));
+    plot.setReferenceLine(QStringLiteral("before"), Qt::Horizontal, 1.0);
+    plot.setLineWidth(1.0);
+    plot.setReferenceLine(QStringLiteral("after"), Qt::Horizontal, 2.0);
+    QCOMPARE(plot.referenceLineWidth(QStringLiteral("before")), 1.0);
+    QCOMPARE(plot.referenceLineWidth(QStringLiteral("after")), 1.0);
 }
 
 QTEST_MAIN(TestPlotWidget)
