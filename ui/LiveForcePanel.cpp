@@ -47,6 +47,12 @@ constexpr std::array<const char *, 6> kUnits {"N", "N", "N", "N·m", "N·m", "N�
 constexpr std::array<double, 6> kMinSpan {2.0,  2.0,  2.0,
                                           0.05, 0.05, 0.05}; ///< smallest y span: noise stays small
 const QColor kThresholdColor(0xD0, 0x10, 0x10);
+// A stream that pauses (the simulated cell samples only while the controller reads, a link that
+// stalls) must not be drawn as a straight ramp across the pause: the trace breaks where two
+// samples are further apart than a few display buckets, and never closer than this, so that a
+// slow sensor (100 Hz in a 1 s window: 3 buckets a sample) still draws a line.
+constexpr int kGapBuckets = 4;
+constexpr double kMinGapS = 0.2;
 
 QString statusStyle(GaugeStatus status)
 {
@@ -129,11 +135,6 @@ LiveForcePanel::~LiveForcePanel()
         m_recorder->stop();
 }
 
-QIcon LiveForcePanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("utilities-system-monitor"));
-}
-
 void LiveForcePanel::build()
 {
     auto *controls = new QHBoxLayout;
@@ -170,9 +171,12 @@ void LiveForcePanel::build()
     controls->addWidget(m_cutoff);
     connect(m_filterKindBox, &QComboBox::currentIndexChanged, this, [this] { applyFilterControls(); });
     connect(m_cutoff, &QDoubleSpinBox::editingFinished, this, [this] { applyFilterControls(); });
-    m_filterStatus = new QLabel(tr("none"), this);
+    m_filterStatus = new QLabel(this);
     m_filterStatus->setObjectName(QStringLiteral("filterStatus"));
     controls->addWidget(m_filterStatus);
+    // "none" needs neither a cutoff nor a status repeating the choice.
+    m_cutoff->setEnabled(m_filterKind != LowPassFilter::Kind::None);
+    m_filterStatus->setVisible(m_filterKind != LowPassFilter::Kind::None);
 
     controls->addStretch(1);
     m_tare = new QPushButton(tr("Tare"), this);
@@ -193,9 +197,12 @@ void LiveForcePanel::build()
     auto *status = new QHBoxLayout;
     m_cellStatus = new QLabel(this);
     m_cellStatus->setObjectName(QStringLiteral("cellStatus"));
-    status->addWidget(m_cellStatus);
-    m_rate = new QLabel(tr("rate: —"), this);
+    // A line of its own (laid out below): in the counters' row it widened the window past 1280 px.
+    m_cellStatus->setWordWrap(true);
+    m_rate = new QLabel(tr("samples read: — /s"), this);
     m_rate->setObjectName(QStringLiteral("sampleRate"));
+    m_rate->setToolTip(tr("Samples this panel read from the stream per second. A cell that samples "
+                          "only while the controller reads shows fewer than the sensor's rate."));
     status->addWidget(m_rate);
     m_lost = new QLabel(this);
     m_lost->setObjectName(QStringLiteral("lostSamples"));
@@ -266,6 +273,7 @@ void LiveForcePanel::build()
     }
 
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_cellStatus);
     layout->addLayout(controls);
     layout->addLayout(status);
     layout->addWidget(m_rawGroup);
@@ -477,6 +485,7 @@ Expected<void> LiveForcePanel::setFilter(LowPassFilter::Kind kind, double cutoff
         m_cutoff->setValue(cutoffHz);
     }
     m_cutoff->setEnabled(kind != LowPassFilter::Kind::None);
+    m_filterStatus->setVisible(kind != LowPassFilter::Kind::None);
     const double rate = m_rateHz > 0.0 ? m_rateHz : 1000.0; // before the rate is known: the DAQ's 1 kHz
     auto f = LowPassFilter::create({kind, cutoffHz, rate});
     if (!f) {
@@ -650,13 +659,20 @@ void LiveForcePanel::refreshPlots()
         return;
     }
     m_plotsStale = false;
+    const auto gapBuckets
+        = std::max<qint64>(kGapBuckets, static_cast<qint64>(std::ceil(kMinGapS / m_bucketS)));
     for (std::size_t a = 0; a < 6; ++a) {
-        QList<QPointF> points;
-        points.reserve(static_cast<qsizetype>(m_buckets.size() * 2));
+        QList<QList<QPointF>> segments;
         double lo = std::numeric_limits<double>::infinity();
         double hi = -lo;
         bool up = true;
-        for (const Bucket &b : m_buckets) {
+        for (std::size_t i = 0; i < m_buckets.size(); ++i) {
+            const Bucket &b = m_buckets[i];
+            if (i == 0 || b.key - m_buckets[i - 1].key > gapBuckets) {
+                segments.append(QList<QPointF> {});
+                segments.last().reserve(static_cast<qsizetype>((m_buckets.size() - i) * 2));
+            }
+            QList<QPointF> &points = segments.last();
             const double x = (static_cast<double>(b.key) + 0.5) * m_bucketS - m_newestS;
             // Alternate min→max and max→min, so that consecutive buckets join at the near end:
             // half the stroke length of always starting at the minimum (painting dominates a tick).
@@ -667,7 +683,12 @@ void LiveForcePanel::refreshPlots()
             lo = std::min(lo, b.min[a]);
             hi = std::max(hi, b.max[a]);
         }
-        m_plots[a]->setSeriesData(QStringLiteral("value"), points);
+        // A lone sample between two gaps is one point, which a line does not draw: a short
+        // level stroke, a bucket either side, shows it.
+        for (QList<QPointF> &segment : segments)
+            if (segment.size() == 1)
+                segment = {segment[0] - QPointF(m_bucketS, 0.0), segment[0] + QPointF(m_bucketS, 0.0)};
+        m_plots[a]->setSeriesSegments(QStringLiteral("value"), segments);
         if (a < 3) { // the thresholds stay in view
             const auto &t = m_profile.threshold(static_cast<int>(a));
             lo = std::min(lo, t.lower);
@@ -721,8 +742,8 @@ void LiveForcePanel::refreshRaw(const WrenchSample &raw)
 void LiveForcePanel::refreshCounters()
 {
     const QLocale locale;
-    m_rate->setText(m_rateHz > 0.0 ? tr("rate: %1 Hz").arg(locale.toString(m_rateHz, 'f', 0))
-                                   : tr("rate: —"));
+    m_rate->setText(m_rateHz > 0.0 ? tr("samples read: %1 /s").arg(locale.toString(m_rateHz, 'f', 0))
+                                   : tr("samples read: — /s"));
     m_lost->setText(tr("lost: %1 on the link · %2 not shown (display behind) · %3 received")
                         .arg(locale.toString(qulonglong(m_linkLost)), locale.toString(qulonglong(m_skipped)),
                              locale.toString(qulonglong(m_received))));

@@ -56,7 +56,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("liveForces"); }
     QString title() const override { return tr("Live forces"); }
-    QIcon icon() const override;
     /// Fills the buffer from the simulated cell's approach and contact when it is empty.
     void prepareScreenshot() override;
 

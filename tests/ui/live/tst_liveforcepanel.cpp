@@ -257,6 +257,57 @@ private Q_SLOTS:
         }
     }
 
+    void traceBreaksAtAGapInTheStream()
+    {
+        auto buffer = std::make_shared<WrenchBuffer>(100000);
+        LiveForcePanel panel(ui::AppContext {});
+        panel.setBuffer(buffer);
+        panel.show();
+        buffer->push(stream(0, 500, -2.0));
+        // One second without samples (sequence numbers go on: nothing was lost on the link).
+        auto later = stream(500, 500, -8.0);
+        for (auto &s : later)
+            s.timeS += 1.0;
+        buffer->push(later);
+        panel.tick();
+        auto *fz = child<ui::plots::PlotWidget>(panel, "plotFz");
+        QCOMPARE(fz->segmentCount(QStringLiteral("value")), 2);
+        // A stream without pauses stays one line.
+        auto steady = std::make_shared<WrenchBuffer>(100000);
+        LiveForcePanel other(ui::AppContext {});
+        other.setBuffer(steady);
+        other.show();
+        steady->push(stream(0, 2000, -3.0));
+        other.tick();
+        QCOMPARE(child<ui::plots::PlotWidget>(other, "plotFz")->segmentCount(QStringLiteral("value")), 1);
+    }
+
+    void filterNoneNeedsNoCutoff()
+    {
+        LiveForcePanel panel(ui::AppContext {});
+        auto *cutoff = child<QWidget>(panel, "filterCutoff");
+        auto *status = child<QLabel>(panel, "filterStatus");
+        QVERIFY(cutoff && status);
+        QVERIFY(!cutoff->isEnabled());
+        QVERIFY(status->isHidden());
+        QVERIFY(panel.setFilter(core::live::LowPassFilter::Kind::FirstOrder, 5.0).hasValue());
+        QVERIFY(cutoff->isEnabled());
+        QVERIFY(!status->isHidden());
+        QVERIFY(panel.setFilter(core::live::LowPassFilter::Kind::None, 5.0).hasValue());
+        QVERIFY(!cutoff->isEnabled());
+        QVERIFY(status->isHidden());
+    }
+
+    void thresholdLinesAreAsThinAsTheTrace()
+    {
+        LiveForcePanel panel(ui::AppContext {});
+        for (const char *name : {"plotFx", "plotFy", "plotFz"}) {
+            auto *plot = child<ui::plots::PlotWidget>(panel, name);
+            QCOMPARE(plot->referenceLineWidth(QStringLiteral("thresholdLower")), plot->lineWidth());
+            QCOMPARE(plot->referenceLineWidth(QStringLiteral("thresholdUpper")), plot->lineWidth());
+        }
+    }
+
     void hiddenBehindAnotherPanelDrawsWhenShown()
     {
         auto buffer = std::make_shared<WrenchBuffer>(100000);
