@@ -304,19 +304,21 @@ QVariant CalibrationPointsModel::headerData(int section, Qt::Orientation orienta
         return {};
     if (orientation == Qt::Vertical)
         return section + 1;
+    // Two lines where the name is longer than the numbers under it: the table shares the panel
+    // with the charts, and every column is to show whole.
     switch (section) {
     case UseColumn:
         return tr("Use");
     case LoadColumn:
         return tr("Load (%1)").arg(m_loadUnit);
     case VoltsColumn:
-        return tr("Output (V)");
+        return tr("Output\n(V)");
     case SeriesColumn:
         return tr("Series");
     case ResidualColumn:
-        return tr("Residual (mV)");
+        return tr("Residual\n(mV)");
     case StudentisedColumn:
-        return tr("Studentised t");
+        return tr("Studentised\nt");
     case FlagColumn:
         return tr("Flag");
     default:

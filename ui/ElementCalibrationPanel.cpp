@@ -27,6 +27,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QShortcut>
 #include <QSplitter>
 #include <QTableView>
@@ -82,6 +83,17 @@ QString rowList(const std::vector<int> &rows)
     return out.join(QStringLiteral(", "));
 }
 
+/// The width that shows every column of @p table whole, with room for a vertical scroll bar.
+int fullWidth(QTableView *table)
+{
+    table->resizeColumnsToContents(); // now, not at the next layout: the width is needed now
+    int width = 2 * table->frameWidth() + table->verticalScrollBar()->sizeHint().width()
+        + table->horizontalHeader()->length();
+    if (!table->verticalHeader()->isHidden())
+        width += table->verticalHeader()->sizeHint().width();
+    return width;
+}
+
 } // namespace
 
 ElementCalibrationPanel::ElementCalibrationPanel(const AppContext &context, QWidget *parent)
@@ -134,11 +146,6 @@ void ElementCalibrationPanel::updateAcceptButton()
         m_accept->setToolTip(m_acceptLock->text());
     else
         m_accept->setToolTip(tr("Store the six element fits as a new calibration version"));
-}
-
-QIcon ElementCalibrationPanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("measure"));
 }
 
 void ElementCalibrationPanel::buildUi()
@@ -210,7 +217,8 @@ void ElementCalibrationPanel::buildUi()
     m_excludeOutliers->setObjectName(QStringLiteral("excludeOutliersCheck"));
     connect(m_excludeOutliers, &QCheckBox::toggled, this, [this] { refitAll(); });
 
-    auto *inputs = new QHBoxLayout;
+    auto *firstRow = new QHBoxLayout;
+    auto *inputs = firstRow;
     inputs->addWidget(loadButton);
     inputs->addWidget(m_shippedSelector);
     inputs->addSpacing(12);
@@ -218,6 +226,11 @@ void ElementCalibrationPanel::buildUi()
     inputs->addWidget(m_elementSelector);
     inputs->addWidget(new QLabel(tr("Load unit:"), this));
     inputs->addWidget(m_unitSelector);
+    inputs->addStretch(1);
+    // The judging rules on a row of their own: on one row with the inputs it was wider than a
+    // 1280 px window.
+    auto *rules = new QHBoxLayout;
+    inputs = rules;
     inputs->addWidget(new QLabel(tr("Tolerance:"), this));
     inputs->addWidget(m_tolerance);
     inputs->addWidget(new QLabel(tr("Outlier:"), this));
@@ -271,9 +284,10 @@ void ElementCalibrationPanel::buildUi()
     tableButtons->addStretch(1);
 
     auto *left = new QWidget(this);
+    m_tablesPane = left;
     auto *leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addWidget(m_table, 1);
+    leftLayout->addWidget(m_table, 3);
     leftLayout->addLayout(tableButtons);
 
     // Middle: the charts.
@@ -314,13 +328,13 @@ void ElementCalibrationPanel::buildUi()
     addStat("fullScaleValue", tr("Full scale:"));
     addStat("hysteresisValue", tr("Hysteresis:"));
     addStat("pointsUsedValue", tr("Points in fit:"));
-    addStat("outliersValue", tr("Outliers (rows):"));
+    addStat("outliersValue", tr("Outliers:"));
     addStat("toleranceVerdict", tr("Non-linearity:"));
 
     m_summary = new QTableWidget(0, 6, this);
     m_summary->setObjectName(QStringLiteral("elementSummaryTable"));
-    m_summary->setHorizontalHeaderLabels({tr("Element"), tr("Slope (V/N)"), tr("R²"), tr("Max dev. (% FS)"),
-                                          tr("Outliers"), tr("Within tol.")});
+    m_summary->setHorizontalHeaderLabels({tr("Element"), tr("Slope\n(V/N)"), tr("R²"), tr("Max dev.\n(% FS)"),
+                                          tr("Outliers"), tr("Within\ntol.")});
     m_summary->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_summary->verticalHeader()->hide();
     m_summary->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -364,25 +378,33 @@ void ElementCalibrationPanel::buildUi()
     acceptForm->addRow(acceptButtons);
     acceptForm->addRow(m_acceptLock);
 
+    // The summary shares the tables' pane, which is made as wide as their columns
+    // (fitTablesPane): beside the statistics it was cut to "Outl" in a third of the panel.
+    // As tall as its six rows: the points table above takes the rest of the height.
+    m_summary->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_summary->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    leftLayout->addWidget(m_summary, 0);
+
     auto *right = new QWidget(this);
     auto *rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
     rightLayout->addWidget(statsBox);
-    rightLayout->addWidget(m_summary, 1);
     rightLayout->addWidget(acceptBox);
+    rightLayout->addStretch(1);
 
     auto *splitter = new QSplitter(Qt::Horizontal, this);
     splitter->setObjectName(QStringLiteral("elementCalibrationSplitter"));
     splitter->addWidget(left);
     splitter->addWidget(middle);
     splitter->addWidget(right);
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 5);
-    splitter->setStretchFactor(2, 3);
-    splitter->setSizes({440, 480, 360});
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setStretchFactor(2, 0);
+    splitter->setChildrenCollapsible(false);
 
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(inputs);
+    layout->addLayout(firstRow);
+    layout->addLayout(rules);
     layout->addWidget(m_source);
     layout->addWidget(m_error);
     layout->addWidget(splitter, 1);
@@ -391,8 +413,10 @@ void ElementCalibrationPanel::buildUi()
 void ElementCalibrationPanel::prepareScreenshot()
 {
     // Version 1, element 6: real data with the one point the rule flags (Table X, last row).
-    if (auto ok = loadShippedTables(1); ok)
+    if (auto ok = loadShippedTables(1); ok) {
         selectElement(6);
+        m_table->scrollToBottom(); // the flagged point is the last row
+    }
 }
 
 Expected<void> ElementCalibrationPanel::loadCsvFiles(const QStringList &paths)
@@ -409,7 +433,9 @@ Expected<void> ElementCalibrationPanel::loadCsvFiles(const QStringList &paths)
     }
     clearError();
     setData(set.value());
-    Q_EMIT statusMessage(tr("Loaded %1").arg(m_set.sourceFile));
+    // The status bar is short and shared: file names, not paths (the source line lists them all).
+    Q_EMIT statusMessage(paths.size() == 1 ? tr("Loaded %1").arg(QFileInfo(paths.first()).fileName())
+                                           : tr("Loaded %n calibration file(s)", nullptr, int(paths.size())));
     return {};
 }
 
@@ -535,6 +561,12 @@ void ElementCalibrationPanel::showElement()
     m_updating = false;
     updateStatistics();
     updateCharts();
+    fitTablesPane();
+}
+
+void ElementCalibrationPanel::fitTablesPane()
+{
+    m_tablesPane->setMinimumWidth(std::max(fullWidth(m_table), fullWidth(m_summary)));
 }
 
 void ElementCalibrationPanel::selectElement(int element)
@@ -598,12 +630,20 @@ void ElementCalibrationPanel::updateStatistics()
         f->hasHysteresis() ? tr("%1 % FS").arg(QString::number(f->hysteresisPctFs, 'f', 2))
                            : tr("not measured"));
     set("pointsUsedValue", tr("%1 of %2").arg(f->pointsUsed).arg(f->loadsN.size()));
-    if (f->outliers.empty())
+    // "row 12", not "12" under "Points in fit: 12 of 12": a bare number reads as a count.
+    if (f->outliers.empty()) {
         set("outliersValue", tr("none (|t| ≤ %1)").arg(f->outlierThreshold));
-    else
+    } else {
+        const bool allLeftOut = std::all_of(f->outliers.begin(), f->outliers.end(),
+                                            [&f](int row) { return f->isExcluded(row); });
+        const QString rows = f->outliers.size() == 1 ? tr("row %1").arg(rowList(f->outliers))
+                                                     : tr("rows %1").arg(rowList(f->outliers));
         set("outliersValue",
-            rowList(f->outliers) + (f->excluded.empty() ? tr(" — kept in the fit") : QString()),
+            rows
+                + (f->excluded.empty() ? tr(" (kept in the fit)")
+                                       : (allLeftOut ? tr(" (left out of the fit)") : QString())),
             QStringLiteral("color: #b00000;"));
+    }
     if (f->withinTolerance)
         set("toleranceVerdict", tr("within %1 % FS").arg(f->tolerancePctFs),
             QStringLiteral("color: #006000;"));
@@ -707,6 +747,7 @@ void ElementCalibrationPanel::updateSummary()
         }
         ++row;
     }
+    fitTablesPane();
 }
 
 Expected<void> ElementCalibrationPanel::acceptCalibration()

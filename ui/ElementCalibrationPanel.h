@@ -58,7 +58,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("element-calibration"); }
     QString title() const override { return tr("Element calibration"); }
-    QIcon icon() const override;
     /// Loads the shipped version 1 tables (Tables VI, VIII, X) and shows element 6, whose last
     /// row is flagged as an outlier.
     void prepareScreenshot() override;
@@ -115,6 +114,8 @@ private:
     void updateStatistics();
     void updateCharts();
     void updateSummary();
+    /// Widens the tables' pane to their columns, so that no header or value is cut.
+    void fitTablesPane();
     void showError(const QString &message);
     void clearError();
     void chooseCsvFiles();
@@ -145,6 +146,7 @@ private:
     QDoubleSpinBox *m_outlierThreshold = nullptr;
     QCheckBox *m_excludeOutliers = nullptr;
     QTableView *m_table = nullptr;
+    QWidget *m_tablesPane = nullptr;
     plots::PlotWidget *m_pointsPlot = nullptr;
     plots::PlotWidget *m_residualPlot = nullptr;
     QTableWidget *m_summary = nullptr;

@@ -63,6 +63,8 @@ private Q_SLOTS:
     void acceptRefusesIncompleteCalibration();
     void exportsCharts();
     void screenshotShowsRealData();
+    void tablesShowEveryColumnWhole();
+    void loadMessageNamesFilesNotPaths();
 
 private:
     static QString label(const ElementCalibrationPanel &panel, const char *name)
@@ -155,7 +157,7 @@ void TestElementCalibrationPanel::flagsWhatTheDataWarrants()
     QCOMPARE(series.volts.back(), 1.01918);
     QCOMPARE(f->outliers, std::vector<int> {suspicious});
     QVERIFY(!f->withinTolerance);
-    QVERIFY(label(panel, "outliersValue").startsWith(QString::number(suspicious + 1)));
+    QCOMPARE(label(panel, "outliersValue"), QStringLiteral("row %1 (kept in the fit)").arg(suspicious + 1));
     auto *model = panel.pointsModel();
     QCOMPARE(model->data(model->index(suspicious, CalibrationPointsModel::FlagColumn)).toString(),
              QStringLiteral("outlier"));
@@ -170,6 +172,8 @@ void TestElementCalibrationPanel::flagsWhatTheDataWarrants()
     QVERIFY(panel.fit(6)->r2 > f->r2);
     QCOMPARE(label(panel, "pointsUsedValue"),
              QStringLiteral("%1 of %2").arg(series.size() - 1).arg(series.size()));
+    QCOMPARE(label(panel, "outliersValue"),
+             QStringLiteral("row %1 (left out of the fit)").arg(suspicious + 1));
 }
 
 void TestElementCalibrationPanel::editingAPointRefits()
@@ -198,7 +202,7 @@ void TestElementCalibrationPanel::editingAPointRefits()
     QVERIFY(!after->isOutlier(row));
     QVERIFY(after->maxDeviationPctFs < before->maxDeviationPctFs);
     QCOMPARE(label(panel, "r2Value"), QString::number(after->r2, 'f', 6));
-    QVERIFY(!label(panel, "outliersValue").startsWith(QString::number(row + 1)));
+    QVERIFY(!label(panel, "outliersValue").contains(QStringLiteral("row %1").arg(row + 1)));
     // Element 5 was not refitted differently.
     QCOMPARE(panel.fit(5)->slopeVPerN,
              calibration::ElementFitter::fit(*panel.calibrationSet().find(5))->slopeVPerN);
@@ -297,8 +301,9 @@ void TestElementCalibrationPanel::pasteFromSpreadsheet()
     // Copy gives text that pastes back to the same points.
     const QString copied = panel.pointsModel()->toText();
     QVERIFY(panel.pastePoints(copied).hasValue());
-    QCOMPARE(panel.calibrationSet().find(1)->volts,
-             (std::vector<double> {0.105, 0.207, 0.311, 0.412, 0.515}));
+    const auto *pasted = panel.calibrationSet().find(1);
+    QVERIFY(pasted);
+    QCOMPARE(pasted->volts, (std::vector<double> {0.105, 0.207, 0.311, 0.412, 0.515}));
 }
 
 void TestElementCalibrationPanel::badPasteKeepsPoints()
@@ -452,6 +457,42 @@ void TestElementCalibrationPanel::screenshotShowsRealData()
     QVERIFY(label(panel, "slopeValue") != QStringLiteral("—"));
     QCOMPARE(panel.findChild<QTableWidget *>(QStringLiteral("elementSummaryTable"))->rowCount(), 6);
     QVERIFY(panel.errorText().isEmpty());
+}
+
+void TestElementCalibrationPanel::tablesShowEveryColumnWhole()
+{
+    // The room the panel has in a 1280 × 800 main window, less the navigation and status bar.
+    ElementCalibrationPanel panel(ui::AppContext {});
+    panel.resize(1060, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(panel.loadShippedTables(1).hasValue());
+    panel.selectElement(6);
+    for (const char *name : {"pointsTable", "elementSummaryTable"}) {
+        auto *table = panel.findChild<QTableView *>(QString::fromLatin1(name));
+        QVERIFY(table);
+        QTRY_VERIFY2_WITH_TIMEOUT(table->horizontalHeader()->length() <= table->viewport()->width(),
+                                  qPrintable(QStringLiteral("%1: columns %2 px in %3 px")
+                                                 .arg(QString::fromLatin1(name))
+                                                 .arg(table->horizontalHeader()->length())
+                                                 .arg(table->viewport()->width())),
+                                  5000);
+        for (int c = 0; c < table->model()->columnCount(); ++c)
+            QVERIFY2(table->columnWidth(c) >= table->horizontalHeader()->sectionSizeHint(c),
+                     qPrintable(table->model()->headerData(c, Qt::Horizontal).toString()));
+    }
+}
+
+void TestElementCalibrationPanel::loadMessageNamesFilesNotPaths()
+{
+    ElementCalibrationPanel panel(ui::AppContext {});
+    QSignalSpy messages(&panel, &ElementCalibrationPanel::statusMessage);
+    QVERIFY(panel.loadCsvFiles({dataFile(kTableX)}).hasValue());
+    QCOMPARE(messages.count(), 1);
+    QCOMPARE(messages.first().first().toString(),
+             QStringLiteral("Loaded %1").arg(QString::fromLatin1(kTableX)));
+    QVERIFY(panel.loadShippedTables(1).hasValue());
+    QVERIFY(!messages.last().first().toString().contains(QLatin1Char('/')));
 }
 
 QTEST_MAIN(TestElementCalibrationPanel)
