@@ -36,8 +36,9 @@ QString LearningCurveRun::label() const
     case Source::Database:
         break;
     }
-    return QCoreApplication::translate("LearningCurveRun", "Run #%1 (%2): %3")
-        .arg(firstAssemblyId)
+    // Numbered 1, 2, … as stored: the first assembly's database id ("#21") means nothing to a user.
+    return QCoreApplication::translate("LearningCurveRun", "Run %1 (%2): %3")
+        .arg(number > 0 ? QString::number(number) : QStringLiteral("#%1").arg(firstAssemblyId))
         .arg(startedAt.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')), what);
 }
 
@@ -52,7 +53,15 @@ QString LearningCurveRun::shortName() const
     case Source::Database:
         break;
     }
-    return base + QStringLiteral(" #") + QString::number(firstAssemblyId);
+    return tag() + QStringLiteral(": ") + base;
+}
+
+QString LearningCurveRun::tag() const
+{
+    if (source != Source::Database)
+        return shortName();
+    return number > 0 ? QCoreApplication::translate("LearningCurveRun", "run %1").arg(number)
+                      : QStringLiteral("#%1").arg(firstAssemblyId);
 }
 
 std::vector<double> LearningCurveRun::cumulativeSuccessRate() const

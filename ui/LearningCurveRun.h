@@ -43,13 +43,17 @@ struct LearningCurveRun
         seed; ///< seed stored with the run's first assembly; none when unknown (live)
     QString startedAt; ///< finished_at of the first assembly (database runs)
     std::int64_t firstAssemblyId = 0; ///< database id of the first assembly (database runs)
+    int number = 0; ///< 1, 2, … in the order the runs were stored (database runs; 0: not numbered)
     QString origin; ///< file name (CSV runs)
     std::vector<Point> points;
 
     /// @brief What the run selectors and the legends show, e.g. "learned · spline · seed 1 · 200 assemblies".
     QString label() const;
-    /// @brief A short legend name, e.g. "learned/spline #3".
+    /// @brief A short legend name, e.g. "run 3: learned/spline".
     QString shortName() const;
+    /// @brief The shortest name that tells the run apart, e.g. "run 3" (a database run) or the
+    /// short name (live and CSV runs): for legends that name several curves of each run.
+    QString tag() const;
     /// @brief successes / assemblies over the first i + 1 points, for every i.
     std::vector<double> cumulativeSuccessRate() const;
     /// @brief Run totals over its points: what the summary line shows.

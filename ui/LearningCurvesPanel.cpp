@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -31,6 +32,7 @@ using plots::SeriesStyle;
 namespace {
 
 const QString kLiveKey = QStringLiteral("live");
+constexpr double kRatioMargin = 0.04; ///< of the full scale, below 0 and above the top
 
 using Extract = std::function<std::optional<double>(const LearningCurveRun &, std::size_t)>;
 
@@ -145,29 +147,36 @@ void LearningCurvesPanel::buildUi()
     buttons->addWidget(m_exportImages);
     buttons->addStretch(1);
 
-    const QString assembly = PlotWidget::axisTitle(tr("assembly"), QStringLiteral("#"));
+    // Every plot counts assemblies: whole numbers on x, and on y for the counts.
+    const QString assembly = tr("assembly");
     const auto plot = [&](const char *name, const QString &title, const QString &y) {
         auto *p = new PlotWidget(QString::fromLatin1(name), this);
         p->setTitle(title);
         p->setAxisTitles(assembly, y);
         p->setLegendVisible(true);
-        p->setMinimumSize(320, 220);
+        p->setMinimumSize(320, 190); // three rows of them fit in an 800 px window
+        p->setIntegerTicks(Qt::Horizontal, true);
         return p;
     };
-    m_moves = plot("learningMovesPlot", tr("Moves per assembly"),
-                   PlotWidget::axisTitle(tr("moves"), tr("count")));
-    m_cycle
-        = plot("learningCycleTimePlot", tr("Cycle time"), PlotWidget::axisTitle(tr("cycle time"), tr("s")));
-    m_indices = plot("learningIndicesPlot", tr("Grading indices GI_S, GI_L (§7.3.2)"),
-                     PlotWidget::axisTitle(tr("index"), QStringLiteral("1")));
-    m_success = plot("learningSuccessPlot", tr("Success rate (cumulative)"),
-                     PlotWidget::axisTitle(tr("rate"), QStringLiteral("1")));
-    m_experience = plot("learningExperiencePlot", tr("Experience database"),
-                        PlotWidget::axisTitle(tr("states"), tr("count")));
+    // Short axis titles (the plots are short); the plot titles say what is counted.
+    m_moves = plot("learningMovesPlot", tr("Moves per assembly"), tr("moves"));
+    m_cycle = plot("learningCycleTimePlot", tr("Cycle time"), PlotWidget::axisTitle(tr("time"), tr("s")));
+    m_indices = plot("learningIndicesPlot", tr("Grading indices GI_S (solid), GI_L (dashed) (§7.3.2)"),
+                     tr("index"));
+    // Per cent, as the Production page shows the success rate.
+    m_success = plot("learningSuccessPlot", tr("Success rate (cumulative, %)"), QStringLiteral("%"));
+    m_experience
+        = plot("learningExperiencePlot", tr("Experience: states with a stored example"), tr("states"));
+    m_moves->setIntegerTicks(Qt::Vertical, true);
+    m_experience->setIntegerTicks(Qt::Vertical, true);
 
-    for (PlotWidget *p : {m_indices, m_success}) {
+    // Ratios keep their whole scale, a little beyond it so that a curve at 0 or at the top is
+    // not drawn on the plot's edge; the data is drawn over the reference lines.
+    for (auto [p, top] : {std::pair {m_indices, 1.0}, std::pair {m_success, 100.0}}) {
         p->setReferenceLine(QStringLiteral("zero"), Qt::Horizontal, 0.0);
-        p->setReferenceLine(QStringLiteral("one"), Qt::Horizontal, 1.0);
+        p->setReferenceLine(QStringLiteral("one"), Qt::Horizontal, top);
+        p->setYRange(-kRatioMargin * top, (1.0 + kRatioMargin) * top);
+        p->setTickInterval(Qt::Vertical, 0.2 * top);
     }
 
     auto *grid = new QGridLayout;
@@ -312,6 +321,8 @@ Expected<void> LearningCurvesPanel::refresh()
         return runs.error();
     }
     m_stored = std::move(runs).value();
+    for (std::size_t i = 0; i < m_stored.size(); ++i) // oldest first
+        m_stored[i].number = int(i) + 1;
     std::size_t assemblies = 0;
     for (const auto &r : m_stored)
         assemblies += r.points.size();
@@ -363,56 +374,78 @@ void LearningCurvesPanel::redraw()
         PlotWidget *plot;
         QString prefix;
         Extract extract;
+        Qt::PenStyle pen = Qt::SolidLine;
     };
     const std::vector<Curve> curves {
         {m_moves, QString(), movesOf},
         {m_cycle, QString(), cycleOf},
         {m_indices, QStringLiteral("GI_S "), giSOf},
-        {m_indices, QStringLiteral("GI_L "), giLOf},
+        {m_indices, QStringLiteral("GI_L "), giLOf, Qt::DashLine},
         {m_success, QString(), {}}, // cumulative: drawn in one pass below
         {m_experience, QString(), experienceOf},
     };
+    // The indices' legend names two curves of each run: the run's tag keeps it short enough
+    // to show whole; the other legends say what the run is.
+    const auto seriesName = [this](const Curve &c, const LearningCurveRun &run) {
+        return c.plot == m_indices ? c.prefix + run.tag() : c.prefix + run.shortName();
+    };
 
-    // The series each plot should have, in order; rebuilt only when that changes.
-    std::map<PlotWidget *, QStringList> wanted;
+    // The series each plot should have, in order; rebuilt only when that changes. A run has the
+    // colour of its selector (run, compare with) on every plot, whatever was drawn before.
+    struct Wanted
+    {
+        QStringList names;
+        std::vector<std::pair<QColor, Qt::PenStyle>> looks;
+    };
+    std::map<PlotWidget *, Wanted> wanted;
     for (const Curve &c : curves) {
-        for (const LearningCurveRun *run : {primary, compare})
-            if (run)
-                wanted[c.plot] << c.prefix + run->shortName();
+        int slot = 0;
+        for (const LearningCurveRun *run : {primary, compare}) {
+            if (run) {
+                wanted[c.plot].names << seriesName(c, *run);
+                wanted[c.plot].looks.emplace_back(PlotWidget::paletteColour(slot), c.pen);
+            }
+            ++slot;
+        }
         wanted.try_emplace(c.plot);
     }
-    for (auto &[plot, names] : wanted) {
-        if (plot->seriesNames() == names)
+    for (auto &[plot, w] : wanted) {
+        if (plot->seriesNames() == w.names)
             continue;
         for (const QString &n : plot->seriesNames())
             plot->removeSeries(n);
-        for (const QString &n : names)
-            plot->addSeries(n, SeriesStyle::Line);
+        for (qsizetype i = 0; i < w.names.size(); ++i) {
+            plot->addSeries(w.names[i], SeriesStyle::Line, w.looks[std::size_t(i)].first);
+            plot->setSeriesPenStyle(w.names[i], w.looks[std::size_t(i)].second);
+        }
     }
+    int assemblies = 0;
     for (const Curve &c : curves) {
         for (const LearningCurveRun *run : {primary, compare}) {
             if (!run)
                 continue;
+            assemblies = std::max(assemblies, run->points.empty() ? 0 : run->points.back().index + 1);
             if (c.plot == m_success) {
                 // The cumulative rate in one pass.
                 const std::vector<double> rate = run->cumulativeSuccessRate();
                 QList<QPointF> pts;
                 pts.reserve(qsizetype(rate.size()));
                 for (std::size_t i = 0; i < rate.size(); ++i)
-                    pts.append(QPointF(run->points[i].index + 1, rate[i]));
-                c.plot->setSeriesData(c.prefix + run->shortName(), pts);
+                    pts.append(QPointF(run->points[i].index + 1, 100.0 * rate[i]));
+                c.plot->setSeriesData(seriesName(c, *run), pts);
             } else {
-                c.plot->setSeriesData(c.prefix + run->shortName(), curve(*run, c.extract));
+                c.plot->setSeriesData(seriesName(c, *run), curve(*run, c.extract));
             }
         }
     }
     for (PlotWidget *p : {m_moves, m_cycle, m_experience})
         if (!p->seriesNames().isEmpty())
             p->fitRangesToData();
-    // Ratios keep their whole scale: the reference lines at 0 and 1 bound the fit.
-    for (PlotWidget *p : {m_indices, m_success})
-        if (!p->seriesNames().isEmpty())
-            p->fitRangesToData(0.0);
+    // One assembly axis on every plot, ending where the longest run does (a margin would make
+    // some plots run on to 25 beside others stopping at 20).
+    if (assemblies > 0)
+        for (PlotWidget *p : {m_moves, m_cycle, m_indices, m_success, m_experience})
+            p->setNiceXRange(0.0, assemblies);
     showSummary();
     Q_EMIT curvesUpdated();
 }
@@ -435,11 +468,21 @@ void LearningCurvesPanel::showSummary()
                   .arg(number(t.giS, 3))
                   .arg(m_excludeFirst + 1)
                   .arg(number(t.giL, 3));
+        // The ranges the means cover, said outright: on a run of 20 the "last 20" are all of them.
+        const int n = t.assemblies;
+        const int first = std::min(10, n);
+        const int lastFrom = n - std::min(20, n) + 1;
         html += QStringLiteral("<br>")
-            + tr("mean moves: first 10 %1 · last 20 %2")
-                  .arg(number(t.meanMovesFirst10, 1), number(t.meanMovesLast20, 1));
+            + tr("mean moves: assemblies 1–%1: %2 · assemblies %3–%4: %5")
+                  .arg(first)
+                  .arg(number(t.meanMovesFirst10, 1))
+                  .arg(lastFrom)
+                  .arg(n)
+                  .arg(number(t.meanMovesLast20, 1));
+        // ExperienceBase::stateCount(): the states an example continues from, not every state
+        // ever visited (the Database page's experience_states rows).
         html += QStringLiteral("<br>")
-            + tr("mean cycle time %1 s · experience %2 states")
+            + tr("mean cycle time %1 s · %2 states with a stored example")
                   .arg(number(t.meanCycleTimeS, 2))
                   .arg(t.experienceStates);
         html += QStringLiteral("</p>");

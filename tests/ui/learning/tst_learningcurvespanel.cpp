@@ -153,29 +153,30 @@ private Q_SLOTS:
 
         PlotWidget *moves = plot("learningMovesPlot");
         QVERIFY(moves);
-        QCOMPARE(moves->seriesNames(), (QStringList {"learned/spline #1", "fixed/spline #21"}));
-        const QList<QPointF> learned = moves->seriesData(QStringLiteral("learned/spline #1"));
+        QCOMPARE(moves->seriesNames(), (QStringList {"run 1: learned/spline", "run 2: fixed/spline"}));
+        const QList<QPointF> learned = moves->seriesData(QStringLiteral("run 1: learned/spline"));
         QCOMPARE(learned.size(), 20);
         QCOMPARE(learned[0], QPointF(1, 8)); // 5 failed tries + approach, correction, insertion
         QCOMPARE(learned[19], QPointF(20, 3));
-        QCOMPARE(moves->seriesData(QStringLiteral("fixed/spline #21")).size(), 5);
+        QCOMPARE(moves->seriesData(QStringLiteral("run 2: fixed/spline")).size(), 5);
 
         PlotWidget *indices = plot("learningIndicesPlot");
-        const QList<QPointF> giS = indices->seriesData(QStringLiteral("GI_S learned/spline #1"));
+        const QList<QPointF> giS = indices->seriesData(QStringLiteral("GI_S run 1"));
         QCOMPARE(giS.size(), 5); // the first 15 have none (§7.3.2)
         QCOMPARE(giS[0], QPointF(16, 0.75));
-        QCOMPARE(indices->seriesData(QStringLiteral("GI_L learned/spline #1")).size(), 20);
-        QCOMPARE(indices->yMin(), 0.0);
-        QCOMPARE(indices->yMax(), 1.0);
+        QCOMPARE(indices->seriesData(QStringLiteral("GI_L run 1")).size(), 20);
+        // The whole 0…1 scale, with a little room so that a curve at 1 is not drawn on the edge.
+        QVERIFY(indices->yMin() < 0.0 && indices->yMin() > -0.1);
+        QVERIFY(indices->yMax() > 1.0 && indices->yMax() < 1.1);
 
         const QList<QPointF> rate
-            = plot("learningSuccessPlot")->seriesData(QStringLiteral("learned/spline #1"));
-        QCOMPARE(rate[3], QPointF(4, 0.75));
-        QCOMPARE(rate[19], QPointF(20, 0.95));
-        QCOMPARE(plot("learningCycleTimePlot")->seriesData(QStringLiteral("learned/spline #1"))[0],
+            = plot("learningSuccessPlot")->seriesData(QStringLiteral("run 1: learned/spline"));
+        QCOMPARE(rate[3], QPointF(4, 75.0)); // per cent, as on the Production page
+        QCOMPARE(rate[19], QPointF(20, 95.0));
+        QCOMPARE(plot("learningCycleTimePlot")->seriesData(QStringLiteral("run 1: learned/spline"))[0],
                  QPointF(1, 7.5));
         const QList<QPointF> experience
-            = plot("learningExperiencePlot")->seriesData(QStringLiteral("learned/spline #1"));
+            = plot("learningExperiencePlot")->seriesData(QStringLiteral("run 1: learned/spline"));
         QCOMPARE(experience.size(), 20);
         QVERIFY(experience.back().y() >= experience.front().y());
         QVERIFY(experience.front().y() > 0);
@@ -183,6 +184,53 @@ private Q_SLOTS:
         const QString summary = m_panel->findChild<QLabel *>(QStringLiteral("learningSummary"))->text();
         QVERIFY2(summary.contains(QStringLiteral("success 95.0 %")), qPrintable(summary));
         QVERIFY(summary.contains(QStringLiteral("GI_S 0.882"))); // 15 / 17
+    }
+
+    void eachRunLooksTheSameOnEveryPlot()
+    {
+        QVERIFY(m_panel->selectPrimary(QStringLiteral("db:1")));
+        QVERIFY(m_panel->selectComparison(QString()));
+        QVERIFY(m_panel->selectComparison(QStringLiteral("db:21"))); // series removed and added again
+        QVERIFY(m_panel->selectComparison(QString()));
+        QVERIFY(m_panel->selectComparison(QStringLiteral("db:21")));
+        const QColor first = plot("learningMovesPlot")->seriesColour(QStringLiteral("run 1: learned/spline"));
+        const QColor second = plot("learningMovesPlot")->seriesColour(QStringLiteral("run 2: fixed/spline"));
+        QVERIFY(first.isValid() && second.isValid() && first != second);
+        for (const char *name : {"learningCycleTimePlot", "learningSuccessPlot", "learningExperiencePlot"}) {
+            QCOMPARE(plot(name)->seriesColour(QStringLiteral("run 1: learned/spline")), first);
+            QCOMPARE(plot(name)->seriesColour(QStringLiteral("run 2: fixed/spline")), second);
+        }
+        PlotWidget *indices = plot("learningIndicesPlot");
+        QCOMPARE(indices->seriesColour(QStringLiteral("GI_S run 1")), first);
+        QCOMPARE(indices->seriesColour(QStringLiteral("GI_L run 1")), first);
+        QCOMPARE(indices->seriesColour(QStringLiteral("GI_S run 2")), second);
+        // The success rate of 100 % is drawn over the reference line at 100 %.
+        const QStringList order = plot("learningSuccessPlot")->paintOrder();
+        QVERIFY2(order.indexOf(QStringLiteral("run 1: learned/spline"))
+                     > order.indexOf(QStringLiteral("one")),
+                 qPrintable(order.join(QStringLiteral(", "))));
+        // Runs are numbered in the order they were stored, not by their first assembly's id.
+        auto *selector = m_panel->findChild<QComboBox *>(QStringLiteral("learningRun"));
+        QVERIFY(selector->itemText(selector->findData(QStringLiteral("db:21")))
+                    .startsWith(QStringLiteral("Run 2 (")));
+        const QString summary = m_panel->findChild<QLabel *>(QStringLiteral("learningSummary"))->text();
+        QVERIFY2(summary.contains(QStringLiteral("assemblies 1–10")), qPrintable(summary));
+        QVERIFY(summary.contains(QStringLiteral("states with a stored example")));
+    }
+
+    void oneAssemblyAxisWithWholeNumbers()
+    {
+        QVERIFY(m_panel->selectPrimary(QStringLiteral("db:1")));
+        QVERIFY(m_panel->selectComparison(QStringLiteral("db:21")));
+        for (const char *name : {"learningMovesPlot", "learningCycleTimePlot", "learningIndicesPlot",
+                                 "learningSuccessPlot", "learningExperiencePlot"}) {
+            QCOMPARE(plot(name)->xMin(), 0.0);
+            QCOMPARE(plot(name)->xMax(), 20.0); // the longest run: 20 assemblies
+            QCOMPARE(plot(name)->labelFormat(Qt::Horizontal), QStringLiteral("%.0f"));
+        }
+        for (const char *name : {"learningMovesPlot", "learningExperiencePlot"})
+            QCOMPARE(plot(name)->labelFormat(Qt::Vertical), QStringLiteral("%.0f"));
+        QCOMPARE(plot("learningSuccessPlot")->yAxisTitle(), QStringLiteral("%"));
     }
 
     void exportsCsvAndComparesWithIt()
@@ -200,9 +248,9 @@ private Q_SLOTS:
         QVERIFY(m_panel->comparisonRun());
         QCOMPARE(m_panel->comparisonRun()->source, LearningCurveRun::Source::Csv);
         QCOMPARE(plot("learningMovesPlot")->seriesNames(),
-                 (QStringList {"learned/spline #1", "learned/spline (export.csv)"}));
+                 (QStringList {"run 1: learned/spline", "learned/spline (export.csv)"}));
         QCOMPARE(plot("learningMovesPlot")->seriesData(QStringLiteral("learned/spline (export.csv)")),
-                 plot("learningMovesPlot")->seriesData(QStringLiteral("learned/spline #1")));
+                 plot("learningMovesPlot")->seriesData(QStringLiteral("run 1: learned/spline")));
 
         QFile bad(m_dir.filePath(QStringLiteral("bad.csv")));
         QVERIFY(bad.open(QIODevice::WriteOnly));
@@ -246,7 +294,7 @@ private Q_SLOTS:
         QVERIFY(m_panel->refresh());
         QCOMPARE(m_panel->primaryRun()->firstAssemblyId, 1);
         QCOMPARE(m_panel->comparisonRun()->points.size(), std::size_t {6});
-        QCOMPARE(plot("learningMovesPlot")->seriesData(QStringLiteral("fixed/spline #21")).size(), 6);
+        QCOMPARE(plot("learningMovesPlot")->seriesData(QStringLiteral("run 2: fixed/spline")).size(), 6);
     }
 
     void withoutDatabaseOrCell()
