@@ -17,6 +17,10 @@ using core::learning::kAxes;
 using core::learning::kMaxLevel;
 
 const QString kReadings = QStringLiteral("Readings");
+constexpr int kMaxTickIntervals = 4;
+// Three across beside the profile form in a 1280 px window; the few ticks still fit.
+constexpr int kMinPlotWidth = 160;
+constexpr int kMinPlotHeight = 150;
 const QColor kNegativeEdge(0xD5, 0x5E, 0x00);
 const QColor kPositiveEdge(0x00, 0x72, 0xB2);
 
@@ -37,10 +41,11 @@ TuningHistograms::TuningHistograms(QWidget *parent)
         auto *p = new plots::PlotWidget(QStringLiteral("histogram_%1").arg(axisName(a)), this);
         p->setAxisTitles(
             plots::PlotWidget::axisTitle(axisName(a), a < 3 ? QStringLiteral("N") : QStringLiteral("N·m")),
-            plots::PlotWidget::axisTitle(tr("moves"), QStringLiteral("count")));
+            plots::PlotWidget::axisTitle(tr("moves"), QString()));
         p->setLegendVisible(false);
+        p->setIntegerTicks(Qt::Vertical, true); // counts of moves
         p->addSeries(kReadings, plots::SeriesStyle::Histogram, QColor(0x56, 0xB4, 0xE9));
-        p->setMinimumSize(220, 160);
+        p->setMinimumSize(kMinPlotWidth, kMinPlotHeight);
         m_plots[a] = p;
         grid->addWidget(p, static_cast<int>(a / 3), static_cast<int>(a % 3));
         m_edges[a] = core::learning::TuningProfile {}.edges[a];
@@ -102,8 +107,11 @@ void TuningHistograms::redraw(std::size_t a)
         p->setReferenceLine(QStringLiteral("edge_%1_pos_%2").arg(axisName(a)).arg(k), Qt::Vertical,
                             m_edges[a].positive[k], kPositiveEdge);
     }
+    // The range stays where the readings are; the ticks fall on round numbers inside it, few
+    // enough (at most five) that their labels fit a plot a third of the panel wide.
     p->setXRange(-span, span);
-    p->setYRange(0.0, top * 1.1);
+    p->setTickInterval(Qt::Horizontal, plots::PlotWidget::niceStep(2.0 * span / kMaxTickIntervals));
+    p->setNiceYRange(0.0, top * 1.05, kMaxTickIntervals);
 }
 
 } // namespace sc::ui

@@ -30,6 +30,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
@@ -48,6 +49,7 @@ using core::profiles::ReplayResult;
 namespace profiles = core::profiles;
 
 constexpr double kMinFontPoints = 10.0;
+constexpr int kFormSlackPx = 4; ///< the style may draw the form a little wider once shown
 
 QString optional(const std::optional<double> &v)
 {
@@ -97,11 +99,6 @@ TuningPanel::~TuningPanel()
     }
 }
 
-QIcon TuningPanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("preferences-system"));
-}
-
 void TuningPanel::buildUi()
 {
     m_selector = new QComboBox(this);
@@ -127,9 +124,9 @@ void TuningPanel::buildUi()
                  tr("Make the stored version chosen on the left the cell's active profile (engineer)"));
     m_diffButton = button(QStringLiteral("diffButton"), tr("Diff vs active"),
                           tr("Show the fields the edited profile changes against the active one"));
-    m_replayButton
-        = button(QStringLiteral("replayButton"), tr("Replay"),
-                 tr("Re-discretise the recorded assemblies with the edited profile (nothing moves)"));
+    m_replayButton = button(
+        QStringLiteral("replayButton"), tr("Replay"),
+        tr("Re-discretise the recorded assemblies with the edited profile (the robot does not move)"));
     m_proposeButton
         = button(QStringLiteral("proposeButton"), tr("Propose edges"),
                  tr("Propose region edges from the recorded readings and the sensor's noise floor"));
@@ -155,20 +152,23 @@ void TuningPanel::buildUi()
     connect(m_replayButton, &QPushButton::clicked, this, &TuningPanel::startReplay);
     connect(m_proposeButton, &QPushButton::clicked, this, &TuningPanel::startProposal);
 
+    // Two rows of commands: the profile and what is stored of it, then what is computed from it
+    // (one row was wider than a 1280 px window).
     auto *top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Profile:"), this));
     top->addWidget(m_selector);
     top->addWidget(loadFile);
     top->addWidget(saveFile);
     top->addSpacing(12);
-    top->addWidget(m_replayButton);
-    top->addWidget(m_proposeButton);
-    top->addWidget(m_proposeK);
-    top->addWidget(m_diffButton);
-    top->addSpacing(12);
     top->addWidget(m_saveVersion);
     top->addWidget(m_activate);
     top->addStretch(1);
+    auto *tools = new QHBoxLayout;
+    tools->addWidget(m_replayButton);
+    tools->addWidget(m_proposeButton);
+    tools->addWidget(m_proposeK);
+    tools->addWidget(m_diffButton);
+    tools->addStretch(1);
 
     m_activeLabel = new QLabel(this);
     m_activeLabel->setObjectName(QStringLiteral("activeLabel"));
@@ -192,7 +192,12 @@ void TuningPanel::buildUi()
     scroll->setObjectName(QStringLiteral("formScroll"));
     scroll->setWidget(m_form);
     scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(640);
+    // As wide as the form: the edge grid's level 5 column is not to hide behind a horizontal
+    // scroll bar. Only the height scrolls.
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    const int formWidth = m_form->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width()
+        + 2 * scroll->frameWidth() + kFormSlackPx;
+    scroll->setMinimumWidth(formWidth);
 
     m_histograms = new TuningHistograms(this);
 
@@ -286,12 +291,14 @@ void TuningPanel::buildUi()
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(scroll);
     split->addWidget(right);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
-    split->setSizes({720, 760});
+    // The form keeps its width; the histograms take what is left.
+    split->setStretchFactor(0, 0);
+    split->setStretchFactor(1, 1);
+    split->setSizes({formWidth, 3 * formWidth});
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(top);
+    layout->addLayout(tools);
     layout->addLayout(status);
     layout->addWidget(m_errorLabel);
     layout->addWidget(split, 1);
@@ -359,6 +366,7 @@ void TuningPanel::selectStored(int index)
 
 void TuningPanel::loadProfile(const TuningProfile &profile)
 {
+    m_loaded = profile;
     m_form->setProfile(profile);
     m_histograms->setEdges(profile.edges);
     onEdited();
@@ -404,9 +412,26 @@ void TuningPanel::updateAccess()
     const bool canEdit = m_session.allows(core::access::Permission::EditProfile);
     const bool canActivate = m_session.allows(core::access::Permission::ActivateProfile);
     const bool valid = core::learning::TuningProfileValidator::validate(m_form->profile()).empty();
-    const bool stored = m_selector->itemData(m_selector->currentIndex()).toList().size() == 2;
+    const QVariantList selected = m_selector->itemData(m_selector->currentIndex()).toList();
+    const bool stored = selected.size() == 2;
+    const bool isActive = stored && !m_active.info.builtIn && selected[0].toString() == m_active.info.name
+        && selected[1].toInt() == m_active.info.version;
+    // Activate makes the stored version active, not what the form shows: with edits it would
+    // activate something else than what is on screen.
+    const bool edited = !profiles::ProfileDiff::compute(m_loaded, m_form->profile()).empty();
+    QString notActivatable;
+    if (!stored)
+        notActivatable = tr("Activate: the built-in profile is shown; save it as a version first.");
+    else if (edited)
+        notActivatable = tr("Activate: the form has unsaved changes; save them as a new version first.");
+    else if (isActive)
+        notActivatable = tr("Activate: the version shown is the active one already.");
     m_saveVersion->setEnabled(db && canEdit && valid);
-    m_activate->setEnabled(db && canActivate && stored);
+    m_activate->setEnabled(db && canActivate && notActivatable.isEmpty());
+    m_activate->setToolTip(notActivatable.isEmpty() || !canActivate
+                               ? tr("Make the stored version chosen on the left the cell's active profile "
+                                    "(engineer)")
+                               : notActivatable);
     m_replayButton->setEnabled(db);
     m_proposeButton->setEnabled(db);
     if (!db)
@@ -417,7 +442,8 @@ void TuningPanel::updateAccess()
                                                                  : core::access::Permission::EditProfile,
                                                          m_session));
     else
-        m_accessLabel->setText(tr("%1: may save and activate profiles.").arg(m_session.describe()));
+        m_accessLabel->setText(tr("%1: may save and activate profiles.").arg(m_session.describe())
+                               + (notActivatable.isEmpty() ? QString() : QLatin1Char(' ') + notActivatable));
 }
 
 void TuningPanel::showError(const QString &message)
@@ -445,6 +471,7 @@ Expected<profiles::StoredProfileInfo> TuningPanel::saveNewVersion()
     }
     TuningProfile saved = m_form->profile();
     saved.version = info->version;
+    m_loaded = saved;
     m_form->setProfile(saved);
     updateAccess();
     Q_EMIT statusMessage(tr("Stored profile %1 version %2").arg(info->name).arg(info->version));
@@ -555,7 +582,7 @@ void TuningPanel::applyReplay(const ReplayPair &pair)
     QList<std::tuple<QString, QString, QString>> rows {
         {tr("Assemblies"), QString::number(c.assemblies), QString::number(a.assemblies)},
         {tr("Moves"), QString::number(c.moves), QString::number(a.moves)},
-        {tr("Distinct states"), QString::number(c.distinctStates), QString::number(a.distinctStates)},
+        {tr("Distinct states visited"), QString::number(c.distinctStates), QString::number(a.distinctStates)},
         {tr("GI_L (best 0, §7.3.2)"), optional(c.giL), optional(a.giL)},
         {tr("Moves beyond a threshold"), QString::number(c.thresholdCrossings),
          QString::number(a.thresholdCrossings)},
@@ -591,7 +618,8 @@ void TuningPanel::applyReplay(const ReplayPair &pair)
     m_replaySummary->setText(
         c.moves == 0 ? tr("No recorded assemblies yet: run assemblies (or `splinecell-cli learn`) first.")
                      : tr("%1 moves of %2 assemblies replayed with the edited profile: %3 distinct states "
-                          "(active profile: %4, as recorded: %5). Nothing moved.")
+                          "visited (active profile: %4, as recorded: %5). Replay only: the robot was not "
+                          "moved.")
                            .arg(c.moves)
                            .arg(c.assemblies)
                            .arg(c.distinctStates)

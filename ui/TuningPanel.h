@@ -57,7 +57,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("tuning"); }
     QString title() const override { return tr("Tuning"); }
-    QIcon icon() const override;
     /// With no recorded assemblies, runs 20 simulated ones into the database (assembly::Campaign),
     /// then replays synchronously, so that histograms, edges and results are drawn.
     void prepareScreenshot() override;
@@ -124,6 +123,7 @@ private:
     AppContext m_context;
     core::access::Session m_session;
     core::profiles::StoredProfile m_active;
+    core::learning::TuningProfile m_loaded; ///< as last loaded or saved: the form is edited when it differs
     std::optional<core::profiles::ReplayResult> m_replay;
     std::optional<core::profiles::WhatIfResult> m_whatIf;
     QList<QThread *> m_threads;

@@ -31,6 +31,7 @@ namespace units = calibration::units;
 constexpr double kToMm = 1.0 / units::kMetrePerMm;
 constexpr double kToDeg = 1.0 / units::kRadPerDeg;
 const char *kProblemStyle = "background-color: #ffd6d6;";
+constexpr int kEdgeBoxPaddingPx = 14; ///< a spin box's frame and text margins
 
 QString axisName(std::size_t a)
 {
@@ -77,8 +78,8 @@ QDoubleSpinBox *TuningProfileForm::addDouble(const QString &field, std::function
     box->setSingleStep(std::pow(10.0, -std::min(decimals, 2)));
     box->setKeyboardTracking(true);
     box->setAccelerated(true);
-    if (!suffix.isEmpty())
-        box->setSuffix(QLatin1Char(' ') + suffix);
+    if (!suffix.isEmpty()) // "1.000°" but "0.5000 mm"
+        box->setSuffix(suffix == QStringLiteral("°") ? suffix : QLatin1Char(' ') + suffix);
     box->setToolTip(field);
     box->setMaximumWidth(110);
     connect(box, &QDoubleSpinBox::valueChanged, this, &TuningProfileForm::emitEdited);
@@ -124,6 +125,14 @@ QWidget *TuningProfileForm::buildEdges()
                                       },
                                       1.0, 0.0, moment ? 100.0 : 10000.0, moment ? 5 : 3,
                                       {}); // unit in the row label
+                // A table of 60 numbers, typed (or wheeled, or stepped with the arrow keys):
+                // without arrow buttons the five columns leave the histograms beside the
+                // form room in a 1280 px window.
+                box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+                box->setAlignment(Qt::AlignRight);
+                box->setMaximumWidth(box->fontMetrics().horizontalAdvance(
+                                         moment ? QStringLiteral("100.00000") : QStringLiteral("10000.000"))
+                                     + kEdgeBoxPaddingPx);
                 grid->addWidget(box, row, static_cast<int>(k) + 1);
             }
             ++row;
@@ -139,13 +148,20 @@ QWidget *TuningProfileForm::buildSettings()
     layout->setContentsMargins(0, 0, 0, 0);
 
     auto *weights = new QGroupBox(tr("Weights w(level), 0.5–1.0 (§6.7)"), box);
-    auto *wl = new QHBoxLayout(weights);
+    // Two rows of three: one row of six is wider than the edge grid above and would widen the form.
+    auto *wl = new QGridLayout(weights);
+    constexpr int kWeightsPerRow = 3;
     for (std::size_t l = 0; l <= static_cast<std::size_t>(kMaxLevel); ++l) {
-        wl->addWidget(new QLabel(QString::number(l), weights));
+        const int r = static_cast<int>(l) / kWeightsPerRow;
+        const int c = 2 * (static_cast<int>(l) % kWeightsPerRow);
+        wl->addWidget(new QLabel(tr("level %1:").arg(l), weights), r, c, Qt::AlignRight);
         wl->addWidget(addDouble(QStringLiteral("weights[%1]").arg(l),
-                                [l](Profile &p) -> double & { return p.weights[l]; }, 1.0, 0.0, 2.0, 3, {}));
+                                [l](Profile &p) -> double & { return p.weights[l]; }, 1.0, 0.0, 2.0, 3, {}),
+                      r, c + 1);
     }
-    layout->addWidget(weights, 0, 0, 1, 2);
+    wl->setColumnStretch(2 * kWeightsPerRow, 1);
+    // One column of groups: side by side they made the form wider than the edge grid.
+    layout->addWidget(weights, 0, 0);
 
     auto *thresholds = new QGroupBox(tr("Force thresholds (§7.3.1)"), box);
     auto *tl = new QFormLayout(thresholds);
@@ -179,23 +195,23 @@ QWidget *TuningProfileForm::buildSettings()
                addDouble(
                    QStringLiteral("increments.theta_deg"),
                    [](Profile &p) -> double & { return p.increments.theta; }, kToDeg, 0.0, 360.0, 3,
-                   QStringLiteral("deg")));
+                   QStringLiteral("°")));
     ml->addRow(tr("Rotation step:"),
                addDouble(
                    QStringLiteral("rotation_search.step_deg"),
                    [](Profile &p) -> double & { return p.rotation.step; }, kToDeg, 0.0, 360.0, 3,
-                   QStringLiteral("deg")));
+                   QStringLiteral("°")));
     ml->addRow(tr("Rotation limit:"),
                addDouble(
                    QStringLiteral("rotation_search.limit_deg"),
                    [](Profile &p) -> double & { return p.rotation.limit; }, kToDeg, 0.0, 720.0, 3,
-                   QStringLiteral("deg")));
+                   QStringLiteral("°")));
     m_positiveFirst = new QCheckBox(tr("clockwise (+θ) first"), motion);
     m_positiveFirst->setObjectName(QStringLiteral("rotation_search.positive_first"));
     m_editors[m_positiveFirst->objectName()] = m_positiveFirst;
     connect(m_positiveFirst, &QCheckBox::toggled, this, &TuningProfileForm::emitEdited);
     ml->addRow(QString(), m_positiveFirst);
-    layout->addWidget(motion, 1, 1);
+    layout->addWidget(motion, 2, 0);
 
     auto *spiral = new QGroupBox(tr("Spiral search (§5.6)"), box);
     auto *sl = new QFormLayout(spiral);
@@ -222,7 +238,7 @@ QWidget *TuningProfileForm::buildSettings()
                addInt(
                    QStringLiteral("spiral.max_set_moves"),
                    [](Profile &p) -> int & { return p.spiral.maxSetMoves; }, -1, 1000));
-    layout->addWidget(spiral, 2, 0);
+    layout->addWidget(spiral, 3, 0);
 
     auto *term = new QGroupBox(tr("Termination (§6.5, §5.6)"), box);
     auto *te = new QFormLayout(term);
@@ -258,7 +274,7 @@ QWidget *TuningProfileForm::buildSettings()
                addInt(
                    QStringLiteral("termination.max_moves"),
                    [](Profile &p) -> int & { return p.termination.maxMoves; }, 0, 1000000));
-    layout->addWidget(term, 2, 1);
+    layout->addWidget(term, 4, 0);
 
     auto *start = new QGroupBox(tr("Start moves and search (§6.5, §7.3.6, Fig. 6.4)"), box);
     auto *st = new QFormLayout(start);
@@ -278,7 +294,7 @@ QWidget *TuningProfileForm::buildSettings()
                addDouble(
                    QStringLiteral("start_moves.angular_spread_deg"),
                    [](Profile &p) -> double & { return p.startMoves.angularSpread; }, kToDeg, -360.0, 360.0,
-                   3, QStringLiteral("deg")));
+                   3, QStringLiteral("°")));
     m_seed = new QLineEdit(start);
     m_seed->setObjectName(QStringLiteral("start_moves.seed"));
     m_seed->setValidator(
@@ -296,7 +312,7 @@ QWidget *TuningProfileForm::buildSettings()
                addInt(
                    QStringLiteral("grading.exclude_first"),
                    [](Profile &p) -> int & { return p.gradingExcludeFirst; }, -1, 100000));
-    layout->addWidget(start, 3, 0, 1, 2);
+    layout->addWidget(start, 5, 0);
     return box;
 }
 

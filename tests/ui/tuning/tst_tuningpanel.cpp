@@ -76,7 +76,10 @@ private Q_SLOTS:
         auto recorded = ui::TuningSampleRecorder::record(*m_db, 6, 11);
         QVERIFY2(recorded, qPrintable(recorded ? QString() : recorded.error().toString()));
         m_recordedMoves = 0;
-        for (const auto &a : *core::profiles::RecordedAssemblies::load(*m_db))
+        // Held in a variable: a range-for over *load() would read a destroyed temporary.
+        const auto assemblies = core::profiles::RecordedAssemblies::load(*m_db);
+        QVERIFY(assemblies);
+        for (const auto &a : *assemblies)
             m_recordedMoves += static_cast<int>(a.moves.size());
         QVERIFY(m_recordedMoves > 0);
         m_context = {};
@@ -142,7 +145,11 @@ private Q_SLOTS:
         child<QPushButton>(panel.get(), QStringLiteral("replayButton"))->click();
         QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 60000);
         QVERIFY(panel->lastReplay()->distinctStates < before);
-        QCOMPARE(cell(table, QStringLiteral("Distinct states"), 2), QString::number(before));
+        QCOMPARE(cell(table, QStringLiteral("Distinct states visited"), 2), QString::number(before));
+        // Says that nothing ran on the cell, not that nothing moved in the data.
+        QVERIFY(child<QLabel>(panel.get(), QStringLiteral("replaySummary"))
+                    ->text()
+                    .contains(QStringLiteral("the robot was not moved")));
     }
 
     void proposalFillsEdgesAndShowsReasoning()
@@ -196,6 +203,36 @@ private Q_SLOTS:
         QVERIFY(child<QLabel>(panel.get(), QStringLiteral("activeLabel"))
                     ->text()
                     .contains(QStringLiteral("line-7")));
+    }
+
+    void activateSaysWhyItIsOff()
+    {
+        auto panel = makePanel();
+        auto *activate = child<QPushButton>(panel.get(), QStringLiteral("activateButton"));
+        auto *access = child<QLabel>(panel.get(), QStringLiteral("accessLabel"));
+        QVERIFY(!activate->isEnabled());
+        QVERIFY2(activate->toolTip().contains(QStringLiteral("built-in")), qPrintable(activate->toolTip()));
+        QVERIFY(access->text().contains(QStringLiteral("built-in")));
+        panel->form()->findChild<QLineEdit *>(QStringLiteral("name"))->setText(QStringLiteral("line-8"));
+        child<QPushButton>(panel.get(), QStringLiteral("saveVersionButton"))->click();
+        QVERIFY(activate->isEnabled());
+        activate->click();
+        QVERIFY(!activate->isEnabled());
+        QVERIFY(activate->toolTip().contains(QStringLiteral("active one already")));
+        // An edit: Activate would make the stored version active, not what the form shows.
+        child<QDoubleSpinBox>(panel.get(), QStringLiteral("thresholds_N.Fz.lower"))->setValue(-27.0);
+        QVERIFY(!activate->isEnabled());
+        QVERIFY(activate->toolTip().contains(QStringLiteral("unsaved")));
+        QVERIFY(access->text().contains(QStringLiteral("unsaved")));
+    }
+
+    void anglesInDegreesSign()
+    {
+        auto panel = makePanel();
+        for (const char *name :
+             {"increments.theta_deg", "rotation_search.step_deg", "rotation_search.limit_deg"})
+            QCOMPARE(child<QDoubleSpinBox>(panel.get(), QString::fromLatin1(name))->suffix(),
+                     QStringLiteral("°"));
     }
 
     void operatorIsLockedOut()
