@@ -19,6 +19,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTabWidget>
@@ -38,6 +39,8 @@ namespace units = calibration::units;
 
 constexpr double kMinFontPoints = 10.0;
 constexpr double kCrossTalkScalePctFs = 1.0;
+constexpr int kCellPaddingPx = 10; ///< a table cell's margins and grid line
+constexpr int kRowPaddingPx = 6;
 const char *const kAxes[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 
 QString axisName(int axis)
@@ -80,6 +83,15 @@ QTableWidgetItem *readOnlyItem(const QString &text, bool right = true)
     return item;
 }
 
+/// Every row of @p t in view: squeezed into 800 px the six rows scrolled, two at a time. The
+/// panel scrolls instead (buildUi). Again after headers of more lines are set.
+void showAllRows(QTableWidget *t)
+{
+    if (t->rowCount() > 0)
+        t->setMinimumHeight(t->rowCount() * (t->fontMetrics().height() + kRowPaddingPx)
+                            + t->horizontalHeader()->sizeHint().height() + 2 * t->frameWidth());
+}
+
 QTableWidget *makeTable(QWidget *parent, const char *name, int rows, int columns)
 {
     auto *t = new QTableWidget(rows, columns, parent);
@@ -87,6 +99,7 @@ QTableWidget *makeTable(QWidget *parent, const char *name, int rows, int columns
     t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     t->verticalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    showAllRows(t);
     return t;
 }
 
@@ -151,11 +164,6 @@ CouplingMatrixPanel::CouplingMatrixPanel(const AppContext &context, QWidget *par
 
 CouplingMatrixPanel::~CouplingMatrixPanel() = default;
 
-QIcon CouplingMatrixPanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("view-grid"));
-}
-
 void CouplingMatrixPanel::buildUi()
 {
     m_error = new QLabel(this);
@@ -198,6 +206,9 @@ void CouplingMatrixPanel::buildUi()
     m_geometryName = new QLabel(geometryBox);
     m_geometryName->setObjectName(QStringLiteral("geometryNameLabel"));
     m_geometryName->setWordWrap(true);
+    // Two lines in half the panel, which a wrapped label's minimum height does not count: the
+    // table under it would lose its last row to them.
+    m_geometryName->setMinimumHeight(2 * m_geometryName->fontMetrics().lineSpacing());
     geometryLayout->addWidget(m_geometryName);
 
     const QString mm = QStringLiteral(" mm");
@@ -237,13 +248,21 @@ void CouplingMatrixPanel::buildUi()
     m_implied = new QLabel(geometryBox);
     m_implied->setObjectName(QStringLiteral("impliedGeometryLabel"));
     m_implied->setWordWrap(true);
+    m_implied->setMinimumHeight(2 * m_implied->fontMetrics().lineSpacing());
     geometryLayout->addWidget(m_implied);
 
     m_points = makeTable(geometryBox, "geometryPointsTable", 6, 6);
-    m_points->setHorizontalHeaderLabels({tr("top x (mm)"), tr("top y (mm)"), tr("top z (mm)"),
-                                         tr("base x (mm)"), tr("base y (mm)"), tr("base z (mm)")});
+    // Two-line headers and columns no narrower than "-000.000": in half the panel, one-line
+    // headers sized to their contents ran past the table's edge ("base z (mm" and "-34.6").
+    m_points->setHorizontalHeaderLabels({tr("top x\n(mm)"), tr("top y\n(mm)"), tr("top z\n(mm)"),
+                                         tr("base x\n(mm)"), tr("base y\n(mm)"), tr("base z\n(mm)")});
     m_points->setVerticalHeaderLabels(elementNames());
-    m_points->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    const int column = m_points->fontMetrics().horizontalAdvance(QStringLiteral("-000.000")) + kCellPaddingPx;
+    m_points->horizontalHeader()->setMinimumSectionSize(column);
+    // The geometry's half of the splitter is at least that wide.
+    m_points->setMinimumWidth(6 * column + m_points->verticalHeader()->sizeHint().width()
+                              + 2 * m_points->frameWidth() + kCellPaddingPx);
+    showAllRows(m_points);
     connect(m_points, &QTableWidget::itemChanged, this, [this](QTableWidgetItem *) {
         if (!m_updating)
             onPointEdited();
@@ -300,11 +319,14 @@ void CouplingMatrixPanel::buildUi()
     auto *errorsLayout = new QHBoxLayout(errorsPage);
     m_axisErrors = makeTable(errorsPage, "axisErrorTable", 6, 3);
     m_axisErrors->setHorizontalHeaderLabels(
-        {tr("Full scale"), tr("Max error (% FS)"), tr("RMS error (% FS)")});
+        {tr("Full scale"), tr("Max error\n(% FS)"), tr("RMS error\n(% FS)")});
     m_axisErrors->setVerticalHeaderLabels(axisRows);
     m_crossTalk = new HeatMapWidget(QStringLiteral("crossTalkHeatMap"), errorsPage);
     m_crossTalk->setTitle(tr("Cross-talk (% FS of the reading axis); rows: loaded axis"));
     m_crossTalk->setLabels(axisNames(), axisNames());
+    m_crossTalk->setLegendUnit(tr("% FS"));
+    // Loaded axis = reading axis: that is the axis' own error, not cross-talk.
+    m_crossTalk->setDiagonalLabel(tr("loaded axis itself (its error)"));
     errorsLayout->addWidget(m_axisErrors, 2);
     errorsLayout->addWidget(m_crossTalk, 3);
     tabs->addTab(errorsPage, tr("Errors and cross-talk"));
@@ -354,9 +376,17 @@ void CouplingMatrixPanel::buildUi()
     vertical->setStretchFactor(0, 3);
     vertical->setStretchFactor(1, 2);
 
+    // Geometry, matrix and check do not fit 800 px with every table row shown: the page scrolls.
+    auto *body = new QScrollArea(this);
+    body->setObjectName(QStringLiteral("couplingMatrixScroll"));
+    body->setFrameShape(QFrame::NoFrame);
+    body->setWidgetResizable(true);
+    body->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // the panel fits 1280 px across
+    body->setWidget(vertical);
+
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_error);
-    layout->addWidget(vertical, 1);
+    layout->addWidget(body, 1);
 }
 
 void CouplingMatrixPanel::prepareScreenshot()
@@ -398,7 +428,7 @@ Expected<void> CouplingMatrixPanel::loadGeometryFile(const QString &path)
     }
     clearError();
     setGeometry(geometry.value());
-    Q_EMIT statusMessage(tr("Geometry from %1").arg(path));
+    Q_EMIT statusMessage(tr("Geometry from %1").arg(QFileInfo(path).fileName())); // the bar is short
     return {};
 }
 
@@ -549,10 +579,11 @@ void CouplingMatrixPanel::onPointEdited()
             bool ok = false;
             const double v = item ? item->text().toDouble(&ok) : 0.0;
             if (!ok || !std::isfinite(v)) {
-                showError(
-                    tr("Rod %1, %2: '%3' is not a number; the matrix keeps the last valid geometry")
-                        .arg(r + 1)
-                        .arg(m_points->horizontalHeaderItem(c)->text(), item ? item->text() : QString()));
+                showError(tr("Rod %1, %2: '%3' is not a number; the matrix keeps the last valid geometry")
+                              .arg(r + 1)
+                              .arg(m_points->horizontalHeaderItem(c)->text().replace(QLatin1Char('\n'),
+                                                                                     QLatin1Char(' ')),
+                                   item ? item->text() : QString()));
                 return;
             }
             (c < 3 ? top : base)[std::size_t(r)](c % 3) = units::mm(v);
@@ -792,11 +823,12 @@ void CouplingMatrixPanel::showCheck()
     }
     m_crossTalk->setValues(crossTalk);
     // Red means 1 % FS or more, so that a good sensor's few hundredths do not look alarming.
+    // The diagonal is each axis' own error, drawn apart: it does not stretch the scale.
     double largest = 0.0;
-    for (const auto &row : crossTalk)
-        for (double v : row)
-            if (std::isfinite(v))
-                largest = std::max(largest, std::abs(v));
+    for (int a = 0; a < int(crossTalk.size()); ++a)
+        for (int b = 0; b < int(crossTalk[a].size()); ++b)
+            if (a != b && std::isfinite(crossTalk[a][b]))
+                largest = std::max(largest, std::abs(crossTalk[a][b]));
     m_crossTalk->setScaleMaximum(std::max(kCrossTalkScalePctFs, largest));
 
     if (m_check && m_check->fitted.possible) {

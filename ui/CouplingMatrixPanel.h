@@ -40,7 +40,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("coupling-matrix"); }
     QString title() const override { return tr("Coupling matrix"); }
-    QIcon icon() const override;
     /// Loads the shipped version 2 geometry, its calibration (element fits) and loading set.
     void prepareScreenshot() override;
 

@@ -12,7 +12,12 @@ namespace {
 constexpr int kLabelMargin = 48;
 constexpr int kTitleHeight = 26;
 constexpr int kMinCell = 34;
+constexpr int kLegendHeight = 26;
+constexpr int kLegendBarWidth = 160;
 const QColor kNoValue(215, 215, 215);
+// Neither white nor on the white → amber → red scale: the diagonal reads as another kind of value.
+const QColor kDiagonal(214, 226, 240);
+const QColor kDiagonalFrame(40, 70, 120);
 
 QColor mix(const QColor &a, const QColor &b, double t)
 {
@@ -69,14 +74,38 @@ double HeatMapWidget::value(int row, int column) const
     return m_values[row][column];
 }
 
+void HeatMapWidget::setLegendUnit(const QString &unit)
+{
+    m_legendUnit = unit;
+    updateGeometry();
+    update();
+}
+
+void HeatMapWidget::setDiagonalLabel(const QString &label)
+{
+    m_diagonalLabel = label;
+    updateGeometry();
+    update();
+}
+
+bool HeatMapWidget::isMarkedDiagonal(int row, int column) const
+{
+    return row == column && !m_diagonalLabel.isEmpty();
+}
+
+QColor HeatMapWidget::cellColour(int row, int column) const
+{
+    return isMarkedDiagonal(row, column) ? kDiagonal : colourFor(value(row, column));
+}
+
 double HeatMapWidget::effectiveMaximum() const
 {
     if (m_maximum > 0.0)
         return m_maximum;
     double m = 0.0;
-    for (const auto &row : m_values)
-        for (double v : row)
-            if (std::isfinite(v))
+    for (int r = 0; r < int(m_values.size()); ++r)
+        for (int c = 0; c < int(m_values[r].size()); ++c)
+            if (const double v = m_values[r][c]; std::isfinite(v) && !isMarkedDiagonal(r, c))
                 m = std::max(m, std::abs(v));
     return m > 0.0 ? m : 1.0;
 }
@@ -93,13 +122,52 @@ QColor HeatMapWidget::colourFor(double v) const
 
 QSize HeatMapWidget::sizeHint() const
 {
+    const int legend = m_legendUnit.isEmpty() && m_diagonalLabel.isEmpty() ? 0 : kLegendHeight;
     return {kLabelMargin + std::max<int>(6, int(m_columns.size())) * 56,
-            kTitleHeight + 24 + std::max<int>(6, int(m_rows.size())) * 40};
+            kTitleHeight + 24 + std::max<int>(6, int(m_rows.size())) * 40 + legend};
 }
 
 QSize HeatMapWidget::minimumSizeHint() const
 {
-    return {kLabelMargin + int(m_columns.size()) * kMinCell, kTitleHeight + 24 + int(m_rows.size()) * 24};
+    const int legend = m_legendUnit.isEmpty() && m_diagonalLabel.isEmpty() ? 0 : kLegendHeight;
+    return {kLabelMargin + int(m_columns.size()) * kMinCell,
+            kTitleHeight + 24 + int(m_rows.size()) * 24 + legend};
+}
+
+void HeatMapWidget::paintLegend(QPainter &p, const QRect &area, const QFont &font) const
+{
+    p.setFont(font);
+    const QFontMetrics fm(font);
+    int x = area.left();
+    const int barHeight = 12;
+    const int barTop = area.center().y() - barHeight / 2;
+    if (!m_legendUnit.isEmpty()) {
+        const QString zero = QStringLiteral("0");
+        p.setPen(palette().color(QPalette::Text));
+        p.drawText(QRect(x, area.top(), fm.horizontalAdvance(zero) + 4, area.height()), Qt::AlignVCenter,
+                   zero);
+        x += fm.horizontalAdvance(zero) + 6;
+        // The scale as the cells use it, in one-pixel steps.
+        const double top = effectiveMaximum();
+        for (int i = 0; i < kLegendBarWidth; ++i)
+            p.fillRect(QRect(x + i, barTop, 1, barHeight), colourFor(top * i / (kLegendBarWidth - 1)));
+        p.setPen(QColor(160, 160, 160));
+        p.drawRect(QRect(x, barTop, kLegendBarWidth - 1, barHeight));
+        x += kLegendBarWidth + 6;
+        const QString max = QStringLiteral("%1 %2").arg(QString::number(top, 'g', 3), m_legendUnit);
+        p.setPen(palette().color(QPalette::Text));
+        p.drawText(QRect(x, area.top(), fm.horizontalAdvance(max) + 4, area.height()), Qt::AlignVCenter, max);
+        x += fm.horizontalAdvance(max) + 24;
+    }
+    if (!m_diagonalLabel.isEmpty()) {
+        const QRect swatch(x, barTop, 2 * barHeight, barHeight);
+        p.fillRect(swatch, kDiagonal);
+        p.setPen(QPen(kDiagonalFrame, 2.0));
+        p.drawRect(swatch);
+        x += swatch.width() + 6;
+        p.setPen(palette().color(QPalette::Text));
+        p.drawText(QRect(x, area.top(), area.right() - x, area.height()), Qt::AlignVCenter, m_diagonalLabel);
+    }
 }
 
 void HeatMapWidget::paintEvent(QPaintEvent *)
@@ -121,8 +189,11 @@ void HeatMapWidget::paintEvent(QPaintEvent *)
     if (rows == 0 || cols == 0)
         return;
     const int headerHeight = 22;
+    const int legend = m_legendUnit.isEmpty() && m_diagonalLabel.isEmpty() ? 0 : kLegendHeight;
     const QRectF grid(kLabelMargin, kTitleHeight + headerHeight, width() - kLabelMargin - 4,
-                      height() - kTitleHeight - headerHeight - 4);
+                      height() - kTitleHeight - headerHeight - 4 - legend);
+    if (legend > 0)
+        paintLegend(p, QRect(kLabelMargin, height() - legend, width() - kLabelMargin - 4, legend), f);
     const double cw = grid.width() / cols;
     const double ch = grid.height() / rows;
 
@@ -139,10 +210,14 @@ void HeatMapWidget::paintEvent(QPaintEvent *)
         for (int c = 0; c < cols; ++c) {
             const QRectF cell(grid.left() + c * cw, grid.top() + r * ch, cw, ch);
             const double v = value(r, c);
-            const QColor fill = colourFor(v);
+            const QColor fill = cellColour(r, c);
             p.fillRect(cell, fill);
             p.setPen(QColor(160, 160, 160));
             p.drawRect(cell);
+            if (isMarkedDiagonal(r, c)) {
+                p.setPen(QPen(kDiagonalFrame, 2.0));
+                p.drawRect(cell.adjusted(1.5, 1.5, -1.5, -1.5));
+            }
             p.setPen(fill.lightnessF() < 0.45 ? Qt::white : Qt::black);
             p.drawText(cell, Qt::AlignCenter,
                        std::isfinite(v) ? QString::number(v, 'f', m_decimals) : QStringLiteral("—"));

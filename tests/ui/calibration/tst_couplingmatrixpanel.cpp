@@ -12,6 +12,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QHeaderView>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -83,6 +84,7 @@ private Q_SLOTS:
     void loadingSetCheck();
     void badLoadingSetKeepsPrevious();
     void screenshotShowsRealData();
+    void geometryTableShowsEveryColumnWhole();
 
 private:
     static QDoubleSpinBox *spin(CouplingMatrixPanel &panel, const char *name)
@@ -271,6 +273,16 @@ void TestCouplingMatrixPanel::loadingSetCheck()
             const double v = result.crossTalkPctFs[std::size_t(a)][std::size_t(b)];
             QVERIFY(std::isnan(v) ? std::isnan(heat->value(a, b)) : heat->value(a, b) == v);
         }
+    // The diagonal (loaded = reading axis: the axis' own error) is drawn apart from the
+    // cross-talk scale, and the scale is shown.
+    QVERIFY(!heat->diagonalLabel().isEmpty());
+    QVERIFY(!heat->legendUnit().isEmpty());
+    for (int a = 0; a < 6; ++a) {
+        QCOMPARE(heat->cellColour(a, a), heat->cellColour(0, 0));
+        if (a > 0)
+            QCOMPARE(heat->cellColour(a, 0), heat->colourFor(heat->value(a, 0)));
+    }
+    QVERIFY(heat->cellColour(0, 0) != heat->colourFor(heat->value(0, 0)));
     QVERIFY(std::isfinite(heat->value(2, 2))); // Fz is loaded by the set
     auto *fitted = panel.findChild<QLabel *>(QStringLiteral("fittedMatrixLabel"));
     if (result.fitted.possible) {
@@ -324,6 +336,28 @@ void TestCouplingMatrixPanel::screenshotShowsRealData()
     if (QFile::exists(dataFile("sensor_v2_loading_set.csv")))
         QVERIFY(panel.checkResult().has_value());
     QVERIFY(panel.errorText().isEmpty());
+}
+
+void TestCouplingMatrixPanel::geometryTableShowsEveryColumnWhole()
+{
+    // The room the panel has in a 1280 × 800 main window, less the navigation and status bar.
+    CouplingMatrixPanel panel(ui::AppContext {});
+    panel.resize(1060, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(panel.loadShippedGeometry(2).hasValue());
+    auto *points = panel.findChild<QTableWidget *>(QStringLiteral("geometryPointsTable"));
+    QTRY_VERIFY2_WITH_TIMEOUT(points->horizontalHeader()->length() <= points->viewport()->width(),
+                              qPrintable(QStringLiteral("%1 px of columns in %2 px")
+                                             .arg(points->horizontalHeader()->length())
+                                             .arg(points->viewport()->width())),
+                              5000);
+    // And every row: the six rods at once.
+    QVERIFY2(points->rowViewportPosition(5) + points->rowHeight(5) <= points->viewport()->height(),
+             qPrintable(QString::number(points->viewport()->height())));
+    const int widest = points->fontMetrics().horizontalAdvance(QStringLiteral("-000.000"));
+    for (int c = 0; c < points->columnCount(); ++c)
+        QVERIFY2(points->columnWidth(c) > widest, qPrintable(points->horizontalHeaderItem(c)->text()));
 }
 
 QTEST_MAIN(TestCouplingMatrixPanel)
