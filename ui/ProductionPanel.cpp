@@ -30,9 +30,13 @@ using core::session::CellState;
 
 namespace {
 
-constexpr int kButtonHeight = 88; ///< px: comfortably above a fingertip (touch screen)
+constexpr int kButtonHeight = 64; ///< px: comfortably above a fingertip (touch screen)
+constexpr int kFieldHeight = 44; ///< px: fields, steppers and check boxes, still a fingertip
+constexpr int kIndicatorPx = 28; ///< the check box's square (the style's is 13 px)
+constexpr int kComboMinChars = 14;
 constexpr int kButtonFontPt = 20;
 constexpr int kMaxBatch = 100000;
+constexpr int kAlarmRowsShown = 5; ///< at least: the alarm list is what the operator reads first
 
 QString dash()
 {
@@ -47,6 +51,32 @@ QString seconds(const std::optional<double> &s)
 QString percent(const std::optional<double> &r)
 {
     return r ? QStringLiteral("%1 %").arg(100.0 * *r, 0, 'f', 1) : dash();
+}
+
+/// @p box between − and + buttons a finger can hit: the style's own arrows are 12 px high. The
+/// box keeps its keyboard and wheel; the container is what is enabled and disabled.
+QWidget *stepper(QSpinBox *box, QWidget *parent)
+{
+    auto *w = new QWidget(parent);
+    w->setObjectName(box->objectName() + QStringLiteral("Stepper"));
+    auto *layout = new QHBoxLayout(w);
+    layout->setContentsMargins(0, 0, 0, 0);
+    box->setParent(w);
+    box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    box->setMinimumHeight(kFieldHeight);
+    const auto button = [&](const QString &text, const char *suffix, int steps) {
+        auto *b = new QPushButton(text, w);
+        b->setObjectName(box->objectName() + QString::fromLatin1(suffix));
+        b->setFixedSize(kFieldHeight, kFieldHeight);
+        b->setAutoRepeat(true);
+        b->setFocusPolicy(Qt::NoFocus); // the box keeps the focus and the typed digits
+        QObject::connect(b, &QPushButton::clicked, box, [box, steps] { box->stepBy(steps); });
+        return b;
+    };
+    layout->addWidget(button(QStringLiteral("−"), "Down", -1));
+    layout->addWidget(box, 1);
+    layout->addWidget(button(QStringLiteral("+"), "Up", 1));
+    return w;
 }
 
 QLabel *figure(const QString &objectName, QWidget *parent)
@@ -97,9 +127,13 @@ void ProductionPanel::buildUi()
     m_stateLabel = figure(QStringLiteral("productionState"), this);
     m_phaseLabel = figure(QStringLiteral("productionPhase"), this);
     m_batchLabel = figure(QStringLiteral("productionBatch"), this);
-    m_batchLabel->setWordWrap(true); // "ended (completed): 20 assemblies, 20 successful" is long
+    // Wrapped: "ended (completed): 20 assemblies, 20 successful" and the phases of a running batch
+    // are long in 18 pt, and a label that does not wrap widens the whole window while they show.
+    for (QLabel *label : {m_stateLabel, m_phaseLabel, m_batchLabel})
+        label->setWordWrap(true);
     auto *statusBox = new QGroupBox(tr("Cell"), this);
     auto *status = new QFormLayout(statusBox);
+    status->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     status->addRow(tr("State"), m_stateLabel);
     status->addRow(tr("Phase"), m_phaseLabel);
     status->addRow(tr("Batch"), m_batchLabel);
@@ -149,46 +183,62 @@ void ProductionPanel::buildUi()
     commands->addWidget(m_eStop);
     commands->addWidget(m_reset);
 
-    // The batch.
+    // The batch: two fields a row, so that the alarms below keep room in 800 px.
     auto *batchBox = new QGroupBox(tr("Batch"), this);
-    auto *batch = new QFormLayout(batchBox);
+    auto *batch = new QGridLayout(batchBox);
     m_batchSizeBox = new QSpinBox(batchBox);
     m_batchSizeBox->setObjectName(QStringLiteral("productionBatchSize"));
     m_batchSizeBox->setRange(0, kMaxBatch);
     m_batchSizeBox->setValue(core::session::BatchRequest {}.assemblies);
     m_batchSizeBox->setSpecialValueText(tr("until stopped"));
-    m_batchSizeBox->setMinimumHeight(kButtonHeight / 2);
+
     m_seedBox = new QSpinBox(batchBox);
     m_seedBox->setObjectName(QStringLiteral("productionSeed"));
     m_seedBox->setRange(0, std::numeric_limits<int>::max());
     m_seedBox->setValue(static_cast<int>(core::session::BatchRequest {}.seed));
-    m_seedBox->setMinimumHeight(kButtonHeight / 2);
+
     m_strategy = new QComboBox(batchBox);
     m_strategy->setObjectName(QStringLiteral("productionStrategy"));
     m_strategy->addItem(tr("learned (experience database)"), QStringLiteral("learned"));
     m_strategy->addItem(tr("fixed rule (Fig. 5.9)"), QStringLiteral("fixed"));
-    m_strategy->setMinimumHeight(kButtonHeight / 2);
+    m_strategy->setMinimumHeight(kFieldHeight);
+    // Not as wide as its longest entry: beside the part it would push the panel past 1280 px.
+    m_strategy->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_strategy->setMinimumContentsLength(kComboMinChars);
     m_part = new QComboBox(batchBox);
     m_part->setObjectName(QStringLiteral("productionPart"));
     m_part->addItem(tr("splined shaft"), QStringLiteral("spline"));
     m_part->addItem(tr("plain shaft"), QStringLiteral("plain"));
-    m_part->setMinimumHeight(kButtonHeight / 2);
+    m_part->setMinimumHeight(kFieldHeight);
+    m_part->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_part->setMinimumContentsLength(kComboMinChars);
     m_fresh = new QCheckBox(tr("Start from an empty experience database"), batchBox);
     m_fresh->setObjectName(QStringLiteral("productionFresh"));
+    m_fresh->setMinimumHeight(kFieldHeight);
+    m_fresh->setStyleSheet(
+        QStringLiteral("QCheckBox::indicator { width: %1px; height: %1px; }").arg(kIndicatorPx));
     m_freshReason = new QLabel(batchBox);
     m_freshReason->setObjectName(QStringLiteral("productionFreshReason"));
     m_freshReason->setWordWrap(true);
     m_freshReason->setStyleSheet(QStringLiteral("color: #666;"));
-    batch->addRow(tr("Assemblies"), m_batchSizeBox);
-    batch->addRow(tr("Part seed"), m_seedBox);
-    batch->addRow(tr("Strategy"), m_strategy);
-    batch->addRow(tr("Part"), m_part);
-    batch->addRow(m_fresh);
-    batch->addRow(m_freshReason);
+    const auto field = [&](const QString &label, QWidget *w, int row, int column) {
+        batch->addWidget(new QLabel(label, batchBox), row, column, Qt::AlignLeft | Qt::AlignVCenter);
+        batch->addWidget(w, row, column + 1);
+    };
+    field(tr("Assemblies"), stepper(m_batchSizeBox, batchBox), 0, 0);
+    field(tr("Part seed"), stepper(m_seedBox, batchBox), 0, 2);
+    field(tr("Strategy"), m_strategy, 1, 0);
+    field(tr("Part"), m_part, 1, 2);
+    batch->addWidget(m_fresh, 2, 0, 1, 4);
+    batch->addWidget(m_freshReason, 3, 0, 1, 4);
+    // The strategy's entries are longer than the part's.
+    batch->setColumnStretch(1, 3);
+    batch->setColumnStretch(3, 2);
+    batch->setRowStretch(4, 1);
 
     // The figures.
     auto *figuresBox = new QGroupBox(tr("Production"), this);
-    auto *figures = new QFormLayout(figuresBox);
+    auto *figures = new QGridLayout(figuresBox);
     m_cycles = figure(QStringLiteral("productionCycles"), figuresBox);
     m_successes = figure(QStringLiteral("productionSuccesses"), figuresBox);
     m_aborts = figure(QStringLiteral("productionAborts"), figuresBox);
@@ -197,18 +247,25 @@ void ProductionPanel::buildUi()
     m_mean3Sigma = figure(QStringLiteral("productionMean3Sigma"), figuresBox);
     m_ftt = figure(QStringLiteral("productionFirstTimeThrough"), figuresBox);
     m_ftt->setToolTip(tr("Successes without a jam restart, of all cycles"));
-    figures->addRow(tr("Cycles"), m_cycles);
-    figures->addRow(tr("Successes"), m_successes);
-    figures->addRow(tr("Aborts"), m_aborts);
-    figures->addRow(tr("Last cycle time"), m_lastCycle);
-    figures->addRow(tr("Mean cycle time"), m_meanCycle);
-    figures->addRow(tr("Mean + 3σ"), m_mean3Sigma);
-    figures->addRow(tr("First time through"), m_ftt);
+    // Two figures a row: counts on the left, times on the right.
+    const auto addFigure = [&](const QString &label, QLabel *value, int row, int column) {
+        figures->addWidget(new QLabel(label, figuresBox), row, column, Qt::AlignLeft | Qt::AlignVCenter);
+        figures->addWidget(value, row, column + 1);
+    };
+    addFigure(tr("Cycles"), m_cycles, 0, 0);
+    addFigure(tr("Successes"), m_successes, 1, 0);
+    addFigure(tr("Aborts"), m_aborts, 2, 0);
+    addFigure(tr("First time through"), m_ftt, 3, 0);
+    addFigure(tr("Last cycle time"), m_lastCycle, 0, 2);
+    addFigure(tr("Mean cycle time"), m_meanCycle, 1, 2);
+    addFigure(tr("Mean + 3σ"), m_mean3Sigma, 2, 2);
     m_clear = new QPushButton(tr("Clear counters"), figuresBox);
     m_clear->setObjectName(QStringLiteral("productionClearCounters"));
-    m_clear->setMinimumHeight(kButtonHeight / 2);
+    m_clear->setMinimumHeight(kFieldHeight);
     connect(m_clear, &QPushButton::clicked, this, &ProductionPanel::clearCounters);
-    figures->addRow(m_clear);
+    figures->addWidget(m_clear, 3, 2, 1, 2);
+    figures->setColumnStretch(1, 1);
+    figures->setColumnStretch(3, 1);
 
     m_reasons = new QTableWidget(0, 2, this);
     m_reasons->setObjectName(QStringLiteral("productionAbortReasons"));
@@ -243,6 +300,9 @@ void ProductionPanel::buildUi()
     layout->addLayout(commands);
     layout->addLayout(grid);
     layout->addWidget(alarmsBox, 1);
+    m_alarms->setMinimumHeight(kAlarmRowsShown * m_alarms->verticalHeader()->defaultSectionSize()
+                               + m_alarms->horizontalHeader()->sizeHint().height()
+                               + 2 * m_alarms->frameWidth());
 }
 
 core::session::BatchRequest ProductionPanel::request() const
@@ -412,8 +472,9 @@ void ProductionPanel::updateControls()
     m_eStop->setEnabled(connected); // always available while a cell is connected
     m_reset->setEnabled(haveCell && (s == CellState::EStopped || s == CellState::Faulted));
     const bool editable = haveCell && !busy;
-    m_batchSizeBox->setEnabled(editable);
-    m_seedBox->setEnabled(editable);
+    // The steppers' containers: their − and + buttons go with the boxes.
+    m_batchSizeBox->parentWidget()->setEnabled(editable);
+    m_seedBox->parentWidget()->setEnabled(editable);
     m_strategy->setEnabled(editable);
     m_part->setEnabled(editable);
     const bool mayFresh = m_session.allows(Permission::ManageExperience);

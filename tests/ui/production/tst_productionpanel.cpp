@@ -8,10 +8,12 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStyleOptionButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -99,6 +101,43 @@ private Q_SLOTS:
         panel.prepareScreenshot(); // no cell: returns at once
         QTest::mouseClick(find<QPushButton>(&panel, "productionStart"), Qt::LeftButton); // disabled: no-op
         QCOMPARE(panel.statistics().cycles(), 0);
+    }
+
+    void operatorControlsAreTouchSized()
+    {
+        // The room the panel has in a 1280 × 800 main window, less the navigation and status bar.
+        ProductionPanel panel {AppContext {}};
+        panel.resize(1060, 720);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        for (const char *name :
+             {"productionBatchSizeDown", "productionBatchSizeUp", "productionSeedDown", "productionSeedUp"}) {
+            auto *b = find<QPushButton>(&panel, name);
+            QVERIFY2(b->width() >= 40 && b->height() >= 40, name);
+        }
+        auto *spin = find<QSpinBox>(&panel, "productionBatchSize");
+        find<QPushButton>(&panel, "productionBatchSizeUp")->parentWidget()->setEnabled(true);
+        const int before = spin->value();
+        QTest::mouseClick(find<QPushButton>(&panel, "productionBatchSizeUp"), Qt::LeftButton);
+        QCOMPARE(spin->value(), before + 1);
+        auto *fresh = find<QCheckBox>(&panel, "productionFresh");
+        QVERIFY(fresh->height() >= 40);
+        QStyleOptionButton option;
+        option.initFrom(fresh);
+        QVERIFY(fresh->style()->subElementRect(QStyle::SE_CheckBoxIndicator, &option, fresh).height() >= 24);
+        // Labels sit level with their fields, not at their top.
+        for (QLabel *label : panel.findChildren<QLabel *>()) {
+            if (label->text() != QStringLiteral("Assemblies"))
+                continue;
+            const int labelMid = label->mapTo(&panel, label->rect().center()).y();
+            const int fieldMid = spin->mapTo(&panel, spin->rect().center()).y();
+            QVERIFY2(std::abs(labelMid - fieldMid) <= 3,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(labelMid).arg(fieldMid)));
+        }
+        // The alarm list shows a handful of rows.
+        auto *alarms = find<QTableWidget>(&panel, "productionAlarms");
+        QVERIFY2(alarms->viewport()->height() >= 5 * alarms->verticalHeader()->defaultSectionSize(),
+                 qPrintable(QString::number(alarms->viewport()->height())));
     }
 
     void freshNeedsTheEngineerLevel()
