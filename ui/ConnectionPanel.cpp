@@ -30,6 +30,7 @@ using core::session::CellSettings;
 
 namespace {
 
+constexpr int kTouchPx = 44; ///< jog controls: a fingertip's height
 const QStringList kBaudRates {QStringLiteral("9600"),   QStringLiteral("19200"),  QStringLiteral("38400"),
                               QStringLiteral("57600"),  QStringLiteral("115200"), QStringLiteral("230400"),
                               QStringLiteral("460800"), QStringLiteral("921600")};
@@ -89,11 +90,6 @@ ConnectionPanel::ConnectionPanel(const AppContext &context, QWidget *parent)
     }
     rescanPorts();
     refreshEnabled();
-}
-
-QIcon ConnectionPanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("network-wired"));
 }
 
 void ConnectionPanel::build()
@@ -216,6 +212,7 @@ void ConnectionPanel::build()
     auto makeJog = [this, jogLayout](const char *name, const QString &text, int row, int col, auto action) {
         auto *b = new QPushButton(text, m_jogGroup);
         b->setObjectName(QString::fromLatin1(name));
+        b->setMinimumHeight(kTouchPx); // pressed on the cell's touch screen, often with gloves
         connect(b, &QPushButton::clicked, this, action);
         jogLayout->addWidget(b, row, col);
         return b;
@@ -243,10 +240,18 @@ void ConnectionPanel::build()
     m_jogSteps = new QSpinBox(m_jogGroup);
     m_jogSteps->setObjectName(QStringLiteral("jogSteps"));
     m_jogSteps->setRange(1, Move::kMaxSteps);
-    m_jogSteps->setPrefix(tr("× "));
+    // The box says what its number is; the tooltip, what one increment is.
+    m_jogSteps->setSuffix(tr(" × increment"));
+    m_jogSteps->setMinimumHeight(kTouchPx);
     m_jogSteps->setToolTip(
         tr("Move size in profile increments (0.5 mm in X/Y, 0.4 mm in Z, 1° in θ, §7.3.1)"));
-    jogLayout->addWidget(m_jogSteps, 1, 5);
+    auto *stepsLabel = new QLabel(tr("Move size:"), m_jogGroup);
+    stepsLabel->setObjectName(QStringLiteral("jogStepsLabel"));
+    stepsLabel->setBuddy(m_jogSteps);
+    auto *steps = new QHBoxLayout;
+    steps->addWidget(stepsLabel);
+    steps->addWidget(m_jogSteps, 1);
+    jogLayout->addLayout(steps, 1, 5);
     m_pose = new QLabel(tr("pose: —"), m_jogGroup);
     m_pose->setObjectName(QStringLiteral("poseLabel"));
     jogLayout->addWidget(m_pose, 2, 0, 1, 6);

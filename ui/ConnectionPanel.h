@@ -36,7 +36,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("connection"); }
     QString title() const override { return tr("Connection"); }
-    QIcon icon() const override;
     void prepareScreenshot() override;
 
     /// @brief The settings the widgets describe (not validated).

@@ -48,6 +48,21 @@ private Q_SLOTS:
         QCOMPARE(child<QLabel>(panel, "linkState")->text(), QStringLiteral("no cell"));
     }
 
+    void jogControlsAreTouchSizedAndLabelled()
+    {
+        ConnectionPanel panel(ui::AppContext {});
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        for (const char *name :
+             {"jogPlusX", "jogMinusX", "jogPlusY", "jogMinusY", "jogPlusZ", "jogMinusZ", "jogPlusTheta",
+              "jogMinusTheta", "gripperOpen", "gripperClose", "homeButton"})
+            QVERIFY2(child<QPushButton>(panel, name)->height() >= 40, name);
+        auto *steps = child<QSpinBox>(panel, "jogSteps");
+        QVERIFY(steps->height() >= 40);
+        QCOMPARE(child<QLabel>(panel, "jogStepsLabel")->buddy(), steps);
+        QVERIFY(steps->text().contains(QStringLiteral("increment")));
+    }
+
     void typedPathIsListed()
     {
         ConnectionPanel panel(ui::AppContext {});
