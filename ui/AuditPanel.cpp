@@ -13,6 +13,7 @@ namespace sc::ui {
 namespace {
 constexpr int kThreadWaitMs = 5000;
 constexpr int kScreenshotWaitMs = 10000;
+constexpr int kColumns = 7; ///< #, when, who, level, action, what, before → after
 } // namespace
 
 AuditPanel::AuditPanel(const AppContext &context, QWidget *parent)
@@ -26,11 +27,12 @@ AuditPanel::AuditPanel(const AppContext &context, QWidget *parent)
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("auditStatus"));
     m_status->setWordWrap(true);
-    m_table = new QTableWidget(0, 7, this);
+    m_table = new QTableWidget(0, kColumns, this);
     m_table->setObjectName(QStringLiteral("auditTable"));
     m_table->setHorizontalHeaderLabels(
         {tr("#"), tr("When (UTC)"), tr("Who"), tr("Level"), tr("Action"), tr("What"), tr("Before → after")});
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    // "Before → after" takes the rest of the width; the others fit their contents (show()).
+    m_table->horizontalHeader()->setSectionResizeMode(kColumns - 1, QHeaderView::Stretch);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->verticalHeader()->hide();
@@ -88,7 +90,9 @@ void AuditPanel::show(const QList<core::access::AuditRecord> &records,
                       const core::access::AuditVerification &v)
 {
     m_refresh->setEnabled(true);
-    if (v.ok)
+    if (v.ok && v.records == 0)
+        m_status->setText(tr("The audit log is empty: nothing to verify yet."));
+    else if (v.ok)
         m_status->setText(tr("Hash chain intact: %n record(s) verified.", nullptr, int(v.records)));
     else
         m_status->setText(
@@ -107,7 +111,9 @@ void AuditPanel::show(const QList<core::access::AuditRecord> &records,
         for (int col = 0; col < int(cells.size()); ++col)
             m_table->setItem(row, col, new QTableWidgetItem(cells[col]));
     }
-    m_table->resizeColumnsToContents();
+    // Not resizeColumnsToContents(): it would shrink the stretched last column to its header.
+    for (int col = 0; col < kColumns - 1; ++col)
+        m_table->resizeColumnToContents(col);
     Q_EMIT refreshed();
 }
 

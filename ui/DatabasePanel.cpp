@@ -2,6 +2,7 @@
 
 #include "core/storage/DatabaseInspector.h"
 
+#include <QCoreApplication>
 #include <QEventLoop>
 #include <QFormLayout>
 #include <QHeaderView>
@@ -12,11 +13,46 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <map>
+
 namespace sc::ui {
 
 namespace {
 constexpr int kInspectThreadWaitMs = 5000;
 constexpr int kScreenshotWaitMs = 10000;
+/// What one row of a table is: the same word ("states") counts different things on different
+/// pages, and a bare table name does not say which.
+QString rowMeaning(const QString &table)
+{
+    static const std::map<QString, const char *> kMeanings {
+        {QStringLiteral("assemblies"), QT_TRANSLATE_NOOP("DatabasePanel", "a recorded assembly")},
+        {QStringLiteral("assembly_moves"),
+         QT_TRANSLATE_NOOP("DatabasePanel", "a move of a recorded assembly")},
+        {QStringLiteral("experience_states"),
+         QT_TRANSLATE_NOOP("DatabasePanel",
+                           "a distinct state visited by a recorded assembly or an imported "
+                           "example, with its visit count")},
+        {QStringLiteral("experience_sequences"),
+         QT_TRANSLATE_NOOP("DatabasePanel", "a stored example (the moves of one assembly)")},
+        {QStringLiteral("experience_steps"),
+         QT_TRANSLATE_NOOP("DatabasePanel", "a stored (state, move) step of an example")},
+        {QStringLiteral("experience_moves"), QT_TRANSLATE_NOOP("DatabasePanel", "a move code and its name")},
+        {QStringLiteral("calibrations"), QT_TRANSLATE_NOOP("DatabasePanel", "an accepted calibration")},
+        {QStringLiteral("calibration_points"),
+         QT_TRANSLATE_NOOP("DatabasePanel", "a point of a calibration")},
+        {QStringLiteral("tuning_profiles"), QT_TRANSLATE_NOOP("DatabasePanel", "a stored profile version")},
+        {QStringLiteral("audit_log"), QT_TRANSLATE_NOOP("DatabasePanel", "an audited change")},
+        {QStringLiteral("users"), QT_TRANSLATE_NOOP("DatabasePanel", "an account")},
+        {QStringLiteral("batch_locks"),
+         QT_TRANSLATE_NOOP("DatabasePanel", "a batch that says it is running")},
+        {QStringLiteral("sensor_tares"), QT_TRANSLATE_NOOP("DatabasePanel", "a tare of the sensor")},
+        {QStringLiteral("sensor_payloads"), QT_TRANSLATE_NOOP("DatabasePanel", "a saved payload")},
+        {QStringLiteral("schema_version"), QT_TRANSLATE_NOOP("DatabasePanel", "an applied schema version")},
+    };
+    const auto it = kMeanings.find(table);
+    return it == kMeanings.end() ? QString() : QCoreApplication::translate("DatabasePanel", it->second);
+}
+
 } // namespace
 
 DatabasePanel::DatabasePanel(const AppContext &context, QWidget *parent)
@@ -45,11 +81,12 @@ DatabasePanel::DatabasePanel(const AppContext &context, QWidget *parent)
     form->addRow(tr("Journal mode:"), m_journal);
     form->addRow(tr("Integrity:"), m_integrity);
 
-    m_tables = new QTableWidget(0, 2, this);
+    m_tables = new QTableWidget(0, 3, this);
     m_tables->setObjectName(QStringLiteral("databaseTables"));
-    m_tables->setHorizontalHeaderLabels({tr("Table"), tr("Rows")});
-    m_tables->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    m_tables->setHorizontalHeaderLabels({tr("Table"), tr("Rows"), tr("One row is")});
+    m_tables->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     m_tables->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_tables->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     m_tables->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_tables->verticalHeader()->hide();
 
@@ -76,11 +113,6 @@ DatabasePanel::~DatabasePanel()
 {
     m_thread.quit();
     m_thread.wait(kInspectThreadWaitMs);
-}
-
-QIcon DatabasePanel::icon() const
-{
-    return QIcon::fromTheme(QStringLiteral("server-database"));
 }
 
 void DatabasePanel::refresh(bool fullIntegrityCheck)
@@ -126,6 +158,7 @@ void DatabasePanel::showInfo(const core::storage::DatabaseInfo &info)
         auto *countItem = new QTableWidgetItem(QLocale().toString(count));
         countItem->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_tables->setItem(row, 1, countItem);
+        m_tables->setItem(row, 2, new QTableWidgetItem(rowMeaning(name)));
         ++row;
     }
     Q_EMIT refreshed();

@@ -29,7 +29,6 @@ public:
 
     QString panelId() const override { return QStringLiteral("database"); }
     QString title() const override { return tr("Database"); }
-    QIcon icon() const override;
     void prepareScreenshot() override;
 
     /// Starts a (full) integrity check and refresh; the answer arrives asynchronously.

@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -82,6 +83,17 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(banner->text().contains(QStringLiteral("Access control is off")), kWaitMs);
         QVERIFY(find<QPushButton>("accountAdd")->isEnabled());
         QVERIFY(!find<QAction>("actionLogin")->isEnabled()); // nothing to log in to yet
+    }
+
+    void emptyAuditLogHasNothingToVerify()
+    {
+        showPanel(QStringLiteral("audit"));
+        auto *status = find<QLabel>("auditStatus");
+        QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("nothing to verify")), kWaitMs);
+        // The columns span the table, the last one taking what the others leave.
+        auto *table = find<QTableWidget>("auditTable");
+        QTRY_COMPARE_WITH_TIMEOUT(table->horizontalHeader()->length(), table->viewport()->width(), kWaitMs);
+        showPanel(QStringLiteral("accounts")); // the audit panel reads the log again when next shown
     }
 
     void addingTheFirstAdminSwitchesAccessControlOn()
