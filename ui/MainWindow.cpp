@@ -26,6 +26,7 @@ namespace {
 const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
 const QString kStateKey = QStringLiteral("mainWindow/state");
 const QString kPanelKey = QStringLiteral("mainWindow/panel");
+constexpr int kNavigationRowPx = 44;
 } // namespace
 
 MainWindow::MainWindow(const AppContext &context, std::vector<Panel *> panels, QWidget *parent)
@@ -45,16 +46,24 @@ MainWindow::MainWindow(const AppContext &context, std::vector<Panel *> panels, Q
     for (const Panel *panel : m_panels)
         titleWidth = std::max(titleWidth, m_navigation->fontMetrics().horizontalAdvance(panel->title()));
     m_navigation->setIconSize(QSize(24, 24));
-    m_navigation->setFixedWidth(titleWidth + m_navigation->iconSize().width() + 40);
+    bool anyIcon = false;
+    for (const Panel *panel : m_panels)
+        anyIcon = anyIcon || !panel->icon().isNull();
+    m_navigation->setFixedWidth(titleWidth + (anyIcon ? m_navigation->iconSize().width() : 0) + 40);
     m_stack = new QStackedWidget(central);
     m_stack->setObjectName(QStringLiteral("panelStack"));
     for (Panel *panel : m_panels) {
         auto *item = new QListWidgetItem(panel->icon(), panel->title(), m_navigation);
         item->setData(Qt::UserRole, panel->panelId());
+        // A row a finger can hit on the operators' touch screens.
+        item->setSizeHint(QSize(0, kNavigationRowPx));
         m_stack->addWidget(panel);
         connect(panel, &Panel::statusMessage, this,
                 [this](const QString &m) { statusBar()->showMessage(m, 10000); });
     }
+    // A panel's message is about that panel: it must not stay under the next one. Cleared
+    // before the new panel shows, so that a message it gives on showing stays.
+    connect(m_navigation, &QListWidget::currentRowChanged, statusBar(), &QStatusBar::clearMessage);
     connect(m_navigation, &QListWidget::currentRowChanged, m_stack, &QStackedWidget::setCurrentIndex);
     auto *layout = new QHBoxLayout(central);
     layout->addWidget(m_navigation);

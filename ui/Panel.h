@@ -22,6 +22,8 @@ public:
     virtual QString panelId() const = 0;
     /// Navigation text.
     virtual QString title() const = 0;
+    /// Navigation icon from the application's resources; none by default. The desktop theme's
+    /// icons are not used: a touch panel PC has no theme, and half a set of icons reads worse than none.
     virtual QIcon icon() const { return {}; }
 
     /// Called by the screenshot mode before the panel is rendered: load or compute whatever the

@@ -15,6 +15,8 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
+#include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -100,6 +102,17 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(schema->text().startsWith(QString::number(m_db->schemaVersion())), 10000);
         auto *integrity = panel->findChild<QLabel *>(QStringLiteral("databaseIntegrity"));
         QTRY_COMPARE_WITH_TIMEOUT(integrity->text(), QStringLiteral("ok"), 10000);
+        // Each count says what it counts: "states" means something else on the other pages.
+        auto *tables = panel->findChild<QTableWidget *>(QStringLiteral("databaseTables"));
+        QVERIFY(tables);
+        bool found = false;
+        for (int r = 0; r < tables->rowCount(); ++r) {
+            if (tables->item(r, 0)->text() != QLatin1String("experience_states"))
+                continue;
+            found = true;
+            QVERIFY(tables->item(r, 2)->text().contains(QStringLiteral("distinct state visited")));
+        }
+        QVERIFY(found);
     }
 
     void aboutShowsVersion()
@@ -128,6 +141,26 @@ private Q_SLOTS:
                      qPrintable(panel->panelId()));
     }
 
+    void switchingPanelClearsTheStatusMessage()
+    {
+        auto window = makeWindow();
+        window->show();
+        window->showPanel(0);
+        Q_EMIT window->panels()[0]->statusMessage(QStringLiteral("about panel one"));
+        QCOMPARE(window->statusBar()->currentMessage(), QStringLiteral("about panel one"));
+        window->showPanel(1);
+        QCOMPARE(window->statusBar()->currentMessage(), QString());
+    }
+
+    void navigationRowsAreTouchSized()
+    {
+        auto window = makeWindow();
+        window->show();
+        auto *nav = window->findChild<QListWidget *>(QStringLiteral("navigation"));
+        for (int i = 0; i < nav->count(); ++i)
+            QVERIFY2(nav->visualItemRect(nav->item(i)).height() >= 40, qPrintable(nav->item(i)->text()));
+    }
+
     void windowStateIsRemembered()
     {
         QString lastId;
@@ -147,6 +180,35 @@ private Q_SLOTS:
         QCOMPARE(window->size(), wanted);
     }
 
+    void everyPanelFitsTheSmallestSupportedScreen()
+    {
+        // 1280 × 800: the operators' panel PCs. A panel that needs more widens the whole window.
+        const QSize screen(1280, 800);
+        auto window = makeWindow();
+        window->resize(screen);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        auto *stack = window->findChild<QStackedWidget *>(QStringLiteral("panelStack"));
+        // What the stack gets of the screen: the window less the navigation, menus, status bar.
+        const QSize room = screen - (window->size() - stack->size());
+        QStringList tooLarge;
+        for (int i = 0; i < int(window->panels().size()); ++i) {
+            window->showPanel(i);
+            QCoreApplication::processEvents();
+            const auto *panel = window->panels()[std::size_t(i)];
+            const QSize need = panel->minimumSizeHint().expandedTo(panel->minimumSize());
+            if (need.width() > room.width() || need.height() > room.height())
+                tooLarge << QStringLiteral("%1 needs %2×%3 in %4×%5")
+                                .arg(panel->panelId())
+                                .arg(need.width())
+                                .arg(need.height())
+                                .arg(room.width())
+                                .arg(room.height());
+        }
+        QVERIFY2(tooLarge.isEmpty(), qPrintable(tooLarge.join(QStringLiteral("; "))));
+        QCOMPARE(window->size(), screen);
+    }
+
     void screenshotsWriteOnePngPerPanel()
     {
         auto window = makeWindow();
@@ -157,7 +219,7 @@ private Q_SLOTS:
         for (const QString &f : *files) {
             QImage image(f);
             QVERIFY2(!image.isNull(), qPrintable(f));
-            QVERIFY(image.width() >= 800);
+            QCOMPARE(image.size(), QSize(1280, 800)); // what the renderer asks for
         }
     }
 };
