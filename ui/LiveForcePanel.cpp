@@ -670,7 +670,10 @@ void LiveForcePanel::refreshPlots()
             const Bucket &b = m_buckets[i];
             if (i == 0 || b.key - m_buckets[i - 1].key > gapBuckets) {
                 segments.append(QList<QPointF> {});
-                segments.last().reserve(static_cast<qsizetype>((m_buckets.size() - i) * 2));
+                // Room for the whole window in the usual single piece; the pieces after a gap
+                // grow as they go (reserving what is left for each would cost a window per gap).
+                if (i == 0)
+                    segments.last().reserve(static_cast<qsizetype>(m_buckets.size() * 2));
             }
             QList<QPointF> &points = segments.last();
             const double x = (static_cast<double>(b.key) + 0.5) * m_bucketS - m_newestS;
