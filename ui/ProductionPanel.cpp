@@ -199,8 +199,12 @@ void ProductionPanel::buildUi()
 
     m_strategy = new QComboBox(batchBox);
     m_strategy->setObjectName(QStringLiteral("productionStrategy"));
-    m_strategy->addItem(tr("learned (experience database)"), QStringLiteral("learned"));
-    m_strategy->addItem(tr("fixed rule (Fig. 5.9)"), QStringLiteral("fixed"));
+    // Short entries, the long names in their tooltips: "learned (experience database)" was cut
+    // in the half of the batch box the combo gets.
+    m_strategy->addItem(tr("learned"), QStringLiteral("learned"));
+    m_strategy->setItemData(0, tr("learned: from the experience database"), Qt::ToolTipRole);
+    m_strategy->addItem(tr("fixed rule"), QStringLiteral("fixed"));
+    m_strategy->setItemData(1, tr("fixed rule (Fig. 5.9)"), Qt::ToolTipRole);
     m_strategy->setMinimumHeight(kFieldHeight);
     // Not as wide as its longest entry: beside the part it would push the panel past 1280 px.
     m_strategy->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
