@@ -27,9 +27,11 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
 {
     if (options.assemblies < 1)
         return makeError(QStringLiteral("must be at least 1"), {}, 0, QStringLiteral("assemblies"));
-    if (options.strategy != QLatin1String("learned") && options.strategy != QLatin1String("fixed"))
-        return makeError(QStringLiteral("'%1' is not a strategy (learned or fixed)").arg(options.strategy),
-                         {}, 0, QStringLiteral("strategy"));
+    if (options.strategy != QLatin1String("learned") && options.strategy != QLatin1String("fixed")
+        && options.strategy != QLatin1String("induction"))
+        return makeError(
+            QStringLiteral("'%1' is not a strategy (learned, fixed or induction)").arg(options.strategy), {},
+            0, QStringLiteral("strategy"));
     if (options.part != QLatin1String("spline") && options.part != QLatin1String("plain"))
         return makeError(QStringLiteral("'%1' is not a part (spline or plain)").arg(options.part), {}, 0,
                          QStringLiteral("part"));
@@ -78,6 +80,9 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
     std::unique_ptr<AssemblyStrategy> strategy;
     if (learned)
         strategy = std::make_unique<LearnedStrategy>(options.profile, base, options.profile.startMoves.seed);
+    else if (options.strategy == QLatin1String("induction"))
+        strategy = std::make_unique<LearnedStrategy>(options.profile, base, options.profile.startMoves.seed,
+                                                     LearnedStrategy::Examples::Ignore);
     else
         strategy = std::make_unique<FixedStrategy>(options.profile);
 

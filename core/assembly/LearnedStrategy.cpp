@@ -71,9 +71,11 @@ bool lateralQuiet(const learning::State &s)
 } // namespace
 
 LearnedStrategy::LearnedStrategy(const learning::TuningProfile &profile,
-                                 const learning::ExperienceBase &experience, std::uint64_t seed)
+                                 const learning::ExperienceBase &experience, std::uint64_t seed,
+                                 Examples examples)
     : m_profile(profile)
     , m_experience(experience)
+    , m_examples(examples)
     , m_induction(profile, seed)
     , m_spiral(profile)
     , m_limitSteps(
@@ -82,6 +84,13 @@ LearnedStrategy::LearnedStrategy(const learning::TuningProfile &profile,
                               ? 1
                               : *std::max_element(profile.searchSizes.begin(), profile.searchSizes.end()))
 { }
+
+std::optional<learning::ExperienceBase::Continuation> LearnedStrategy::example(learning::StateKey key) const
+{
+    if (m_examples == Examples::Ignore)
+        return std::nullopt;
+    return m_experience.lookup(key);
+}
 
 void LearnedStrategy::beginAssembly(int)
 {
@@ -278,7 +287,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         // nominal phase cover the whole ±10° (§6.6) in at most two commands; the finer rotation
         // search of §5.6 follows only when they do not.
         int sign = m_profile.rotation.positiveFirst ? 1 : -1;
-        if (const auto c = m_experience.lookup(key); c && c->move.isRotation())
+        if (const auto c = example(key); c && c->move.isRotation())
             sign = c->move.kind == MoveKind::PlusTheta ? 1 : -1; // the way that worked here before
         if (m_probes == 1)
             sign = -m_probeSign;
@@ -311,7 +320,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
         }
     }
     if (!m_search.active) {
-        if (const auto c = m_experience.lookup(key);
+        if (const auto c = example(key);
             c && !failedIn(key, c->move) && !(m_pushSpent && c->move.kind == MoveKind::GuardedInsert)) {
             m_search = {true, key, {}};
             if (!c->move.isRotation())
@@ -321,7 +330,7 @@ std::optional<Move> LearnedStrategy::nextMove(const Observation &now, learning::
                     return easedFirst(now, *m);
             }
         }
-        if (m_experience.isEmpty() && !m_randomDone && !now.state.isQuiet()
+        if (m_examples == Examples::Follow && m_experience.isEmpty() && !m_randomDone && !now.state.isQuiet()
             && phase != learning::TaskPhase::Insertion) {
             m_randomDone = true;
             m_search = {true, key, {}};

@@ -43,14 +43,23 @@ namespace sc::core::assembly {
  * same way up to the profile's rotation limit, then jumps to the other side. When a state's tree is spent,
  * the spiral search of §5.6. The experience itself is updated by the caller after the assembly
  * (ExperienceStore::persistAssembly, or ExperienceBase::addSequence without a database).
+ *
+ * With Examples::Ignore it is the same strategy by induction alone (`learn --strategy
+ * induction`): it never consults the experience and makes no random start moves, so that an
+ * engineer can measure what learning by examples adds on the same parts.
  */
 class LearnedStrategy : public AssemblyStrategy
 {
 public:
-    LearnedStrategy(const learning::TuningProfile &profile, const learning::ExperienceBase &experience,
-                    std::uint64_t seed);
+    enum class Examples { Follow, Ignore };
 
-    QString name() const override { return QStringLiteral("learned"); }
+    LearnedStrategy(const learning::TuningProfile &profile, const learning::ExperienceBase &experience,
+                    std::uint64_t seed, Examples examples = Examples::Follow);
+
+    QString name() const override
+    {
+        return m_examples == Examples::Follow ? QStringLiteral("learned") : QStringLiteral("induction");
+    }
     void beginAssembly(int ordinal) override;
     void restarted() override;
     std::optional<learning::Move> nextMove(const Observation &now, learning::TaskPhase phase) override;
@@ -71,6 +80,9 @@ private:
 
     learning::TuningProfile m_profile;
     const learning::ExperienceBase &m_experience;
+    Examples m_examples;
+    /// The stored continuation for @p key, unless examples are ignored.
+    std::optional<learning::ExperienceBase::Continuation> example(learning::StateKey key) const;
     learning::InductionSearch m_induction;
     SpiralPath m_spiral;
     std::unordered_map<learning::StateKey, std::unordered_set<std::uint8_t>> m_failed;

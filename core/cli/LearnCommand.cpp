@@ -23,8 +23,11 @@ void LearnCommand::configure(QCommandLineParser &parser) const
     parser.addOption({QStringLiteral("seed"),
                       QStringLiteral("Seed of the parts' initial errors (default 1)."), QStringLiteral("S"),
                       QStringLiteral("1")});
-    parser.addOption({QStringLiteral("strategy"), QStringLiteral("learned (default) or fixed."),
-                      QStringLiteral("learned|fixed"), QStringLiteral("learned")});
+    parser.addOption(
+        {QStringLiteral("strategy"),
+         QStringLiteral("learned (default), fixed (the rule of Fig. 5.9), or induction (the learned "
+                        "strategy without its examples: what learning by examples adds)."),
+         QStringLiteral("learned|fixed|induction"), QStringLiteral("learned")});
     parser.addOption({QStringLiteral("part"), QStringLiteral("spline (default) or plain."),
                       QStringLiteral("spline|plain"), QStringLiteral("spline")});
     parser.addOption({QStringLiteral("fresh"),
@@ -58,9 +61,10 @@ int LearnCommand::run(const QCommandLineParser &parser, const QStringList &posit
         return kExitUsage;
     }
     options.strategy = parser.value(QStringLiteral("strategy"));
-    if (options.strategy != QLatin1String("learned") && options.strategy != QLatin1String("fixed")) {
-        out.error(
-            QStringLiteral("learn: --strategy must be 'learned' or 'fixed', not '%1'").arg(options.strategy));
+    if (options.strategy != QLatin1String("learned") && options.strategy != QLatin1String("fixed")
+        && options.strategy != QLatin1String("induction")) {
+        out.error(QStringLiteral("learn: --strategy must be 'learned', 'fixed' or 'induction', not '%1'")
+                      .arg(options.strategy));
         return kExitUsage;
     }
     options.part = parser.value(QStringLiteral("part"));

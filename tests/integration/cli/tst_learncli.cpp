@@ -4,6 +4,7 @@
 #include "tests/support/ProgramRun.h"
 
 #include <QDir>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -131,6 +132,47 @@ private Q_SLOTS:
         QCOMPARE(oracles[0], oracles[1]);
     }
 
+    void inductionIgnoresTheExamplesLearnedDoesNot()
+    {
+        // --strategy induction is the learned strategy without its examples: on a database that
+        // has learned from 30 assemblies it makes the same moves as on an empty one, while the
+        // learned strategy, on a copy of the same database, follows its examples somewhere.
+        QTemporaryDir dir;
+        const QString taught = dir.filePath(QStringLiteral("taught.db"));
+        Run r = cli({QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("30"),
+                     QStringLiteral("--db"), taught});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(QFile::copy(taught, dir.filePath(QStringLiteral("taught2.db"))));
+        const auto moves = [&](const QString &strategy, const QString &db) {
+            const Run run
+                = cli({QStringLiteral("learn"), QStringLiteral("--assemblies"), QStringLiteral("15"),
+                       QStringLiteral("--seed"), QStringLiteral("2"), QStringLiteral("--strategy"), strategy,
+                       QStringLiteral("--db"), dir.filePath(db), QStringLiteral("--json")});
+            QList<int> m;
+            for (const auto &a :
+                 QJsonDocument::fromJson(run.out).object().value(QStringLiteral("assemblies")).toArray())
+                m << a.toObject().value(QStringLiteral("moves")).toInt();
+            return m;
+        };
+        const QList<int> inductionTaught = moves(QStringLiteral("induction"), QStringLiteral("taught.db"));
+        const QList<int> inductionEmpty = moves(QStringLiteral("induction"), QStringLiteral("empty.db"));
+        const QList<int> learnedTaught = moves(QStringLiteral("learned"), QStringLiteral("taught2.db"));
+        QCOMPARE(inductionTaught.size(), 15);
+        QCOMPARE(inductionTaught, inductionEmpty);
+        QVERIFY(learnedTaught != inductionTaught);
+        // It stores no examples of its own.
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("induction"));
+        {
+            db.setDatabaseName(dir.filePath(QStringLiteral("empty.db")));
+            QVERIFY(db.open());
+            QSqlQuery q(QStringLiteral("SELECT COUNT(*) FROM experience_sequences"), db);
+            QVERIFY(q.next());
+            QCOMPARE(q.value(0).toInt(), 0);
+        }
+        db = QSqlDatabase();
+        QSqlDatabase::removeDatabase(QStringLiteral("induction"));
+    }
+
     void accumulatesAndFresh()
     {
         QTemporaryDir dir;
@@ -162,7 +204,7 @@ private Q_SLOTS:
         QTest::newRow("zero") << QStringList {"--assemblies", "0"} << "from 1 to 1000000";
         QTest::newRow("letters") << QStringList {"--assemblies", "ten"} << "from 1 to 1000000";
         QTest::newRow("strategy") << QStringList {"--assemblies", "2", "--strategy", "smart"}
-                                  << "'learned' or 'fixed'";
+                                  << "'learned', 'fixed' or 'induction'";
         QTest::newRow("part") << QStringList {"--assemblies", "2", "--part", "gear"} << "'spline' or 'plain'";
         QTest::newRow("seed") << QStringList {"--assemblies", "2", "--seed", "-x"} << "--seed";
     }
