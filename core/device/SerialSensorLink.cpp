@@ -139,32 +139,42 @@ Expected<cell::RawSample> SerialSensorLink::readPolled()
     return sample;
 }
 
-Expected<void> SerialSensorLink::pump(const QString &what)
+void SerialSensorLink::decode(const QByteArray &bytes)
 {
-    auto bytes = m_io.takeAvailable(what);
-    if (!bytes)
-        return bytes.error();
-    if (bytes->isEmpty())
-        return {};
     m_scratch.clear();
-    m_decoder.feed(bytes->constData(), bytes->size(), m_scratch, monotonicNs());
+    m_decoder.feed(bytes.constData(), bytes.size(), m_scratch, monotonicNs());
     for (const auto &s : m_scratch)
         m_queue.push_back(s);
     while (m_queue.size() > m_settings.queueCapacity) {
         m_queue.pop_front();
         ++m_overflow;
     }
+}
+
+Expected<void> SerialSensorLink::drain(const QString &what)
+{
+    // One read hands over at most a driver's chunk (4095 bytes on a pseudo-terminal) while more
+    // waits behind it; stopping there would take a frame from the chunk for the newest. Bounded,
+    // though no line outruns a loop of non-blocking reads for long.
+    for (int i = 0; i < kMaxDrainReads; ++i) {
+        auto bytes = m_io.takeAvailable(what);
+        if (!bytes)
+            return bytes.error();
+        if (bytes->isEmpty())
+            return {};
+        decode(*bytes);
+    }
     return {};
 }
 
-Expected<void> SerialSensorLink::waitForFrames(int waitMs, const QString &what)
+Expected<void> SerialSensorLink::waitForFrames(int waitMs, const QString &what, std::size_t minFrames)
 {
     if (auto ok = ready(what); !ok)
         return ok.error();
-    if (auto ok = pump(what); !ok)
+    if (auto ok = drain(what); !ok)
         return ok.error();
     QDeadlineTimer deadline(waitMs);
-    while (m_queue.empty()) {
+    while (m_queue.size() < minFrames) {
         auto bytes = m_io.waitForBytes(deadline, what);
         if (!bytes)
             return bytes.error();
@@ -181,10 +191,7 @@ Expected<void> SerialSensorLink::waitForFrames(int waitMs, const QString &what)
             return m_io.fail(LinkFailure::Timeout, what,
                              QStringLiteral("no frame within %1 ms (is the card streaming?)").arg(waitMs));
         }
-        m_scratch.clear();
-        m_decoder.feed(bytes->constData(), bytes->size(), m_scratch, monotonicNs());
-        for (const auto &s : m_scratch)
-            m_queue.push_back(s);
+        decode(*bytes);
     }
     m_io.clearFailure();
     return {};
@@ -194,7 +201,17 @@ Expected<cell::RawSample> SerialSensorLink::read()
 {
     if (m_settings.mode == SensorMode::Polled)
         return readPolled();
-    auto ok = waitForFrames(m_settings.serial.responseTimeoutMs, QStringLiteral("stream"));
+    const QString what = QStringLiteral("stream");
+    if (auto ok = ready(what); !ok)
+        return ok.error();
+    // Whatever has arrived by now was measured before this call, so before the move the caller
+    // has just made: after a pause a driver's buffer holds frames a second old. Only a frame that
+    // starts arriving after the drain is a reading of the cell as it is now.
+    if (auto ok = drain(what); !ok)
+        return ok.error();
+    m_queue.clear();
+    const std::size_t needed = m_decoder.pendingBytes() > 0 ? 2 : 1; // the cut frame is old too
+    auto ok = waitForFrames(m_settings.serial.responseTimeoutMs, what, needed);
     if (!ok)
         return ok.error();
     const cell::RawSample newest = m_queue.back();

@@ -16,8 +16,10 @@ namespace sc::core::device {
  * @brief The sensor DAQ card over a serial port (App. B4, F4), as a cell::SensorLink; polled
  * (one byte out, 12 bytes back) or framed streaming (DaqProtocol).
  *
- * read() returns the newest sample: polled, it asks the card and waits for the answer;
- * streaming, it decodes what has arrived and waits for a frame only when nothing new is there.
+ * read() returns a sample measured after the call began: polled, it asks the card and waits for
+ * the answer; streaming, it drains the port (every frame already there was measured before the
+ * call, so before the move just made) and waits, bounded by the answer timeout, for the next
+ * frame that arrives whole after that.
  * readAvailable() hands over every streamed sample (for plots and recording). Bounded waits,
  * cancellable from another thread; unplug, silence, short and garbled answers are clear
  * errors naming the port; the counters of SensorLinkStats never hide a loss.
@@ -52,8 +54,13 @@ public:
 private:
     Expected<void> ready(const QString &what);
     Expected<cell::RawSample> readPolled();
-    Expected<void> pump(const QString &what);
-    Expected<void> waitForFrames(int waitMs, const QString &what);
+    void decode(const QByteArray &bytes);
+    /// Reads and decodes until the port has nothing more.
+    Expected<void> drain(const QString &what);
+    Expected<void> waitForFrames(int waitMs, const QString &what, std::size_t minFrames = 1);
+
+    /// Reads one drain makes at most (64 MiB on a pseudo-terminal).
+    static constexpr int kMaxDrainReads = 16384;
 
     SerialSensorSettings m_settings;
     CancelToken m_cancel;

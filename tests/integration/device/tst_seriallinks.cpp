@@ -17,6 +17,7 @@
 #include <QThread>
 #include <QtMath>
 
+#include <thread>
 #include <unistd.h>
 
 using namespace sc::core;
@@ -226,6 +227,44 @@ private Q_SLOTS:
         QCOMPARE(st.lost, 0u);
         QCOMPARE(st.duplicated, 0u);
         QCOMPARE(st.corrupt, 0u);
+    }
+
+    void streamReadIsMeasuredAfterTheCall()
+    {
+        // At 20 kHz frames pile up while the host is busy elsewhere (a move, a computation); a
+        // pseudo-terminal hands them over 4095 bytes a read. The reading must be one the card
+        // sent after read() was called, not the newest of the first chunk (a move behind).
+        device::EmulatorSettings settings;
+        settings.mode = device::SensorMode::Streaming;
+        settings.rateHz = 20000.0;
+        Bench bench(settings);
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Streaming));
+        QVERIFY(link.open());
+        QVERIFY(link.read());
+        for (int round = 0; round < 3; ++round) {
+            const auto before = bench.emulator->stats().sensorUnits;
+            // 10000 frames are 180 kB unread: more than the pseudo-terminal holds (the card's later
+            // frames are lost), and many reads' worth. Waited for without processing events, as
+            // the worker and `run` do: QSerialPort would otherwise read the port in the background.
+            QDeadlineTimer pause(30000);
+            while (bench.emulator->stats().sensorUnits <= before + 10000 && !pause.hasExpired())
+                std::this_thread::yield();
+            QVERIFY(!pause.hasExpired());
+            const auto sent = bench.emulator->stats().sensorUnits;
+            auto sample = link.read();
+            QVERIFY2(sample, sample ? "" : qPrintable(sample.error().toString()));
+            // Frame numbers are 16-bit on the wire: compare modulo 65536. A pseudo-terminal passes
+            // bytes on from a kernel work queue, so a frame or two written just before read() may
+            // still be on its way when the port is drained: 20 frames (1 ms) of grace. The stale
+            // readings this is about were hundreds to thousands of frames old.
+            const auto ahead = static_cast<std::int16_t>(
+                static_cast<std::uint16_t>(sample->sequence - static_cast<std::uint32_t>(sent)));
+            QVERIFY2(ahead > -20,
+                     qPrintable(QStringLiteral("round %1: frame %2 read after frame %3 was sent")
+                                    .arg(round)
+                                    .arg(sample->sequence % 65536)
+                                    .arg(sent % 65536)));
+        }
     }
 
     void linkOnWorkerThread()
