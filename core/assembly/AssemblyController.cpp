@@ -301,6 +301,7 @@ calibration::Expected<Observation> AssemblyController::execute(const Move &move,
 learning::AssemblyRecord AssemblyController::run(AssemblyStrategy &strategy, int ordinal)
 {
     m_startClockS = -1.0;
+    m_unloadFailure.reset();
     learning::AssemblyRecord rec = runPhases(strategy, ordinal);
     // The cycle time of every assembly, aborted ones included (the operator's figures).
     if (m_startClockS >= 0.0)
@@ -308,12 +309,23 @@ learning::AssemblyRecord AssemblyController::run(AssemblyStrategy &strategy, int
     if (rec.success) {
         // Unload: release the shaft and lift the gripper straight out, so that nothing is left
         // in the hole when the next part comes (the next part's transfer, not an assembly move).
-        if (auto where = m_robot.where()) {
+        // A failure leaves the cell in a state the next part must not meet (a gripper in the
+        // hole, or no shaft in it): the caller stops on unloadFailure().
+        auto where = m_robot.where();
+        if (!where) {
+            m_unloadFailure = where.error();
+        } else {
             cell::Pose up = *where;
             up.z = m_geometry.hole.z + m_geometry.approachHeightM;
-            (void)m_robot.setGripperClosed(false);
-            (void)m_robot.moveTo(up); // a failure here shows at the next transfer, which reports it
-            (void)m_robot.setGripperClosed(true); // the next shaft
+            auto opened = m_robot.setGripperClosed(false);
+            // Lifting is safe whether the gripper opened or not (it then pulls the shaft out).
+            auto lifted = m_robot.moveTo(up);
+            if (!opened)
+                m_unloadFailure = opened.error();
+            else if (!lifted)
+                m_unloadFailure = lifted.error();
+            else if (auto regripped = m_robot.setGripperClosed(true); !regripped) // the next shaft
+                m_unloadFailure = regripped.error();
         }
     }
     m_record = nullptr;

@@ -61,6 +61,9 @@ public:
 
     /// @brief Runs assembly @p ordinal with @p strategy; the record says how it ended.
     learning::AssemblyRecord run(AssemblyStrategy &strategy, int ordinal);
+    /// @brief Why the unload after the last run() failed (release, lift or regrip), if it did:
+    /// the assembly itself stands, but no further part may be started.
+    const std::optional<calibration::Error> &unloadFailure() const { return m_unloadFailure; }
 
     const learning::TuningProfile &profile() const { return m_profile; }
     const AssemblyGeometry &geometry() const { return m_geometry; }
@@ -112,6 +115,7 @@ private:
     std::optional<std::pair<double, double>> m_lastInsert; ///< (depth, Fz) of the last insertion step
     double m_slope = 0.0; ///< −dFz/dz of the last insertion step, N/m
     double m_startClockS = 0.0;
+    std::optional<calibration::Error> m_unloadFailure;
 };
 
 } // namespace sc::core::assembly

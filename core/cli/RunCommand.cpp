@@ -180,6 +180,26 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             exit = kExitFailure;
             break;
         }
+        if (rec.abortReason.startsWith(assembly::AssemblyController::abortDislocated())) {
+            // On the real cell only the operator re-seats the springs (learn's simulated cell does
+            // it before the next part). A shaft that was never gripped (a lost close-gripper byte,
+            // which the controller does not confirm: PROTOCOLS.md) ends the same way.
+            out.error(QStringLiteral("run: assembly %1: %2: re-seat the PCD's springs and check that the "
+                                     "gripper holds a shaft; no further part is started")
+                          .arg(i)
+                          .arg(rec.abortReason));
+            exit = kExitFailure;
+            break;
+        }
+        if (const auto &unload = controller.unloadFailure()) {
+            // The part went in, but the gripper may still hold it, or hold no next shaft.
+            out.error(QStringLiteral("run: assembly %1 went in, but unloading it failed (%2: %3); no further "
+                                     "part is started: check the gripper and make the cell safe by hand")
+                          .arg(i)
+                          .arg(assembly::AssemblyController::abortLink(), unload->message));
+            exit = kExitFailure;
+            break;
+        }
     }
     report.summary = assembly::CampaignSummary::of(report.assemblies, profile.gradingExcludeFirst);
     CampaignReportOutput::write(report,

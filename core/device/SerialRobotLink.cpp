@@ -224,7 +224,8 @@ Expected<void> SerialRobotLink::setGripperClosed(bool closed)
                what);
         !sent)
         return sent.error();
-    // The controller does not answer 0x03/0x04; its answer to the next `where` proves it read them.
+    // The controller does not answer 0x03/0x04: the `where` after them shows it alive and reading,
+    // which is all that can be checked (a lost 03/04 byte goes unseen, PROTOCOLS.md).
     auto alive = query(what);
     m_elapsedS += static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     if (!alive)

@@ -14,8 +14,9 @@ namespace sc::core::device {
  *
  * Synchronous and bounded: every call returns within its timeouts, or at once after cancel()
  * from another thread. Move and home completion is confirmed by polling `where` until the pose
- * is within tolerance; gripper commands (which the controller does not answer) are confirmed
- * by a `where` that proves the controller is alive and has read them. Open on the thread that
+ * is within tolerance; gripper commands (which the controller does not answer) are followed by
+ * a `where` that shows the controller alive and reading: a silence there fails the command,
+ * but a lost 03/04 byte cannot be seen (PROTOCOLS.md). Open on the thread that
  * uses the link (the QSerialPort is created in open()). After an unplug the port is closed and,
  * with autoReconnect, every call first tries to reopen it.
  */

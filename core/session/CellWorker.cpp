@@ -337,6 +337,16 @@ void CellWorker::runNext()
         finishBatch(r.abortReason);
         return;
     }
+    if (const auto &unload = m_controller->unloadFailure()) {
+        // The part went in, but the gripper may still be in the hole or hold no next shaft.
+        const QString reason = QStringLiteral("%1: unloading assembly %2 failed: %3")
+                                   .arg(assembly::AssemblyController::abortLink())
+                                   .arg(m_done - 1)
+                                   .arg(unload->message);
+        Q_EMIT errorOccurred(reason);
+        finishBatch(reason);
+        return;
+    }
     if (m_batch.assemblies > 0 && m_done >= m_batch.assemblies) {
         finishBatch(QStringLiteral("completed"));
         return;

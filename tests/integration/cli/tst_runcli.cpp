@@ -46,12 +46,18 @@ public:
     }
     bool serving()
     {
-        QByteArray seen;
-        for (int i = 0; i < 200 && !seen.contains("serving"); ++i) {
+        for (int i = 0; i < 200 && !m_seen.contains("serving"); ++i) {
             m_process.waitForReadyRead(50);
-            seen += m_process.readAll();
+            m_seen += m_process.readAll();
         }
-        return seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
+        return m_seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
+    }
+    /// Everything the emulator printed so far (its fault log names the command each fault hit).
+    QByteArray output()
+    {
+        m_process.waitForReadyRead(100);
+        m_seen += m_process.readAll();
+        return m_seen;
     }
     QString robot() const { return m_robot; }
     QString sensor() const { return m_sensor; }
@@ -60,6 +66,7 @@ private:
     QString m_robot;
     QString m_sensor;
     QProcess m_process;
+    QByteArray m_seen;
 };
 
 Run cli(const QStringList &args)
@@ -168,6 +175,50 @@ private Q_SLOTS:
             QCOMPARE(moves[i][0].toInt(), i);
         if (robotAnswers) // MoveOutcome::Retracted (4): the shaft is out
             QVERIFY2(moves.last()[1].toInt() == 4, r.err.constData());
+    }
+
+    void failedGripperCommandStopsTheRun()
+    {
+        // Command 326 is the first 'close gripper' (the regrip after assembly 0's unload). The
+        // controller does not answer gripper commands; a silence past the answer timeout on the
+        // 'where' after it is the failure that can be seen: the run stops there, exit 1, rather
+        // than starting parts with no shaft in the gripper.
+        QTemporaryDir dir;
+        Emulator emulator(dir.path(), QStringLiteral("stall:robot:at=326,ms=2500"));
+        QVERIFY(emulator.serving());
+        const QString db = dir.filePath(QStringLiteral("gripper.db"));
+        const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
+                           QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
+                           QStringLiteral("3"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QVERIFY2(emulator.output().contains("at command 326 (close gripper)"), emulator.output().constData());
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("unloading it failed") && r.err.contains("close gripper"), r.err.constData());
+        const auto stored = rows(db, QStringLiteral("SELECT success FROM assemblies ORDER BY id"));
+        QCOMPARE(stored.size(), 1); // assembly 0 went in; no part was started after it
+        QCOMPARE(stored[0][0].toInt(), 1);
+    }
+
+    void lostGripperCommandStopsAtTheFirstDislocation()
+    {
+        // A lost 'close gripper' byte cannot be seen on the wire (the controller answers no
+        // gripper command). The next assembly then finds no shaft: "bottom passed without its
+        // force", which on the real cell also means springs to re-seat by hand. The run stops
+        // there, instead of recording one such assembly after another.
+        QTemporaryDir dir;
+        Emulator emulator(dir.path(), QStringLiteral("drop:robot:at=326"));
+        QVERIFY(emulator.serving());
+        const QString db = dir.filePath(QStringLiteral("dropped.db"));
+        const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
+                           QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
+                           QStringLiteral("5"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QVERIFY2(emulator.output().contains("at command 326 (close gripper)"), emulator.output().constData());
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("PCD dislocated") && r.err.contains("check that the gripper holds a shaft"),
+                 r.err.constData());
+        const auto stored = rows(db, QStringLiteral("SELECT success FROM assemblies ORDER BY id"));
+        QCOMPARE(stored.size(), 2);
+        QCOMPARE(stored[0][0].toInt(), 1);
+        QCOMPARE(stored[1][0].toInt(), 0);
     }
 };
 
