@@ -4,6 +4,9 @@
 #include <QSerialPort>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sys/file.h>
 
 namespace sc::core::device {
 
@@ -24,6 +27,15 @@ Error SerialPortIo::fail(LinkFailure failure, const QString &what, const QString
                                   m_settings.portName);
 }
 
+QString SerialPortIo::systemLocation(const QString &portName)
+{
+    // QSerialPort's own rule: a bare name ("ttyUSB0") is a device in /dev, a path is a path.
+    if (portName.startsWith(QLatin1Char('/')) || portName.startsWith(QLatin1String("./"))
+        || portName.startsWith(QLatin1String("../")))
+        return portName;
+    return QStringLiteral("/dev/") + portName;
+}
+
 Expected<void> SerialPortIo::open(const SerialSettings &settings)
 {
     close();
@@ -34,21 +46,41 @@ Expected<void> SerialPortIo::open(const SerialSettings &settings)
     if (settings.baudRate <= 0)
         return fail(LinkFailure::OpenFailed, what,
                     QStringLiteral("baud rate %1 is not positive").arg(settings.baudRate));
+    // One device, one owner, whatever it is called: QSerialPort's lock file is named after the
+    // path given (a symlink and its target get two), and root ignores TIOCEXCL. So the device is
+    // opened by its resolved path and flock()ed below.
+    const QFileInfo info(systemLocation(settings.portName));
+    if (!info.exists())
+        return fail(LinkFailure::NotFound, what,
+                    QStringLiteral("no such port (unplugged, or the emulator is not running): %1")
+                        .arg(info.filePath()));
+    const QString device = info.canonicalFilePath();
     auto port = std::make_unique<QSerialPort>();
-    port->setPortName(settings.portName);
+    port->setPortName(device);
     if (!port->open(QIODevice::ReadWrite)) {
         const auto error = port->error();
         const QString detail = port->errorString();
-        if (error == QSerialPort::DeviceNotFoundError
-            || (!QFileInfo::exists(settings.portName) && settings.portName.startsWith(QLatin1Char('/'))))
+        if (error == QSerialPort::DeviceNotFoundError || !QFileInfo::exists(device))
             return fail(
                 LinkFailure::NotFound, what,
                 QStringLiteral("no such port (unplugged, or the emulator is not running): %1").arg(detail));
         if (error == QSerialPort::PermissionError)
-            return fail(
-                LinkFailure::Busy, what,
-                QStringLiteral("port busy (held by another program) or not permitted: %1").arg(detail));
+            return fail(LinkFailure::Busy, what,
+                        QStringLiteral("port busy (held by another program) or not permitted: %1 (%2)")
+                            .arg(detail, device));
         return fail(LinkFailure::OpenFailed, what, detail);
+    }
+    if (::flock(static_cast<int>(port->handle()), LOCK_EX | LOCK_NB) != 0) {
+        const int e = errno;
+        port->close();
+        if (e == EWOULDBLOCK)
+            return fail(LinkFailure::Busy, what,
+                        QStringLiteral("port busy: %1 is held by another program (another run on the "
+                                       "same device, perhaps under another name)")
+                            .arg(device));
+        return fail(
+            LinkFailure::OpenFailed, what,
+            QStringLiteral("cannot lock %1: %2").arg(device, QString::fromLocal8Bit(std::strerror(e))));
     }
     const bool configured = port->setBaudRate(settings.baudRate) && port->setDataBits(settings.dataBits)
         && port->setParity(settings.parity) && port->setStopBits(settings.stopBits)

@@ -36,7 +36,8 @@ public:
     SerialPortIo(const SerialPortIo &) = delete;
     SerialPortIo &operator=(const SerialPortIo &) = delete;
 
-    /// @brief Creates the port on the calling thread, applies @p settings and opens it.
+    /// @brief Creates the port on the calling thread, applies @p settings and opens it by its
+    /// resolved path, locked (flock) so that no other link opens the same device under any name.
     Expected<void> open(const SerialSettings &settings);
     void close();
     bool isOpen() const;
@@ -57,6 +58,9 @@ public:
     Error fail(LinkFailure failure, const QString &what, const QString &detail);
     LinkFailure lastFailure() const { return m_lastFailure; }
     void clearFailure() { m_lastFailure = LinkFailure::None; }
+
+    /// @brief The device file QSerialPort opens for @p portName ("ttyS1" → "/dev/ttyS1").
+    static QString systemLocation(const QString &portName);
 
     /// Longest single wait; a cancel is seen within this time.
     static constexpr int kSliceMs = 10;

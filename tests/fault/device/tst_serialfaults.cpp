@@ -6,6 +6,7 @@
 #include "core/sim/SimulatedSensorLink.h"
 
 #include <QDeadlineTimer>
+#include <QFile>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -292,6 +293,27 @@ private Q_SLOTS:
         QCOMPARE(second.lastFailure(), LinkFailure::Busy);
         QVERIFY2(busy.error().message.contains("busy"), qPrintable(busy.error().toString()));
         QCOMPARE(busy.error().file, bench.emulator->robotPort());
+        // The same device under other names: its /dev/pts path, and a second symlink to it. Lock
+        // files named after the path would give each name its own, and root ignores TIOCEXCL.
+        const QString alias = bench.dir.filePath(QStringLiteral("alias"));
+        QVERIFY(QFile::link(bench.emulator->robotPty(), alias));
+        for (const QString &name : {bench.emulator->robotPty(), alias}) {
+            device::SerialRobotSettings other = bench.robotSettings();
+            other.serial.portName = name;
+            device::SerialRobotLink again(other);
+            auto refused = again.open();
+            QVERIFY2(!refused, qPrintable(name));
+            QCOMPARE(again.lastFailure(), LinkFailure::Busy);
+            QVERIFY2(refused.error().message.contains("port busy"), qPrintable(refused.error().toString()));
+            QCOMPARE(refused.error().file, name);
+        }
+        first.close();
+        // Released with the port: the next owner may take it under any name.
+        device::SerialRobotSettings viaAlias = bench.robotSettings();
+        viaAlias.serial.portName = alias;
+        device::SerialRobotLink next(viaAlias);
+        QVERIFY(next.open());
+        QVERIFY(next.where());
 
         device::SerialRobotSettings missing;
         missing.serial.portName = bench.dir.filePath(QStringLiteral("no-such-port"));
