@@ -27,6 +27,7 @@ void DaqStreamDecoder::reset()
     resynchronise();
     m_stats = {};
     m_discarded = 0;
+    m_sequenceResets = 0;
 }
 
 void DaqStreamDecoder::resynchronise()
@@ -41,12 +42,20 @@ void DaqStreamDecoder::accept(const char *frame, std::vector<cell::RawSample> &o
     const std::uint16_t sequence = getU16(frame + 2);
     if (m_haveLast) {
         const auto step = static_cast<std::uint16_t>(sequence - m_lastSequence);
-        if (step == 0 || step >= 0x8000) {
+        const auto behind = static_cast<std::uint16_t>(m_lastSequence - sequence);
+        if (step == 0 || (step >= 0x8000 && behind <= kDuplicateWindow)) {
             ++m_stats.duplicated;
             return;
         }
-        m_stats.lost += step - 1u;
-        m_extended += step;
+        if (step >= 0x8000) {
+            // Dropping these as old would lose up to 32768 good frames after a card reset. The
+            // host's numbering goes on by one so that sequences stay increasing for the plots.
+            ++m_sequenceResets;
+            m_extended += 1;
+        } else {
+            m_stats.lost += step - 1u;
+            m_extended += step;
+        }
     } else {
         m_haveLast = true;
         m_extended = sequence;

@@ -173,6 +173,64 @@ private Q_SLOTS:
         }
     }
 
+    // Each row: the sequence numbers a card sends, and what the decoder must make of them. A
+    // number further back than the duplicate window is the card restarting its count (a reset):
+    // delivered as the new baseline, not dropped as old for up to 32768 frames.
+    void sequenceJumps_data()
+    {
+        QTest::addColumn<QList<int>>("sent");
+        QTest::addColumn<QList<int>>("delivered"); // extended sequence numbers, in order
+        QTest::addColumn<int>("lost");
+        QTest::addColumn<int>("duplicated");
+        QTest::addColumn<int>("resets");
+
+        QTest::newRow("reset to zero") << QList<int> {100, 101, 102, 0, 1, 2}
+                                       << QList<int> {100, 101, 102, 103, 104, 105} << 0 << 0 << 1;
+        QTest::newRow("reset from far ahead")
+            << QList<int> {30000, 30001, 5, 6} << QList<int> {30000, 30001, 30002, 30003} << 0 << 0 << 1;
+        QTest::newRow("reset, then a gap")
+            << QList<int> {500, 3, 7} << QList<int> {500, 501, 505} << 3 << 0 << 1;
+        QTest::newRow("two resets") << QList<int> {1000, 5, 2000, 10} << QList<int> {1000, 1001, 2996, 2997}
+                                    << 1994 << 0 << 2;
+        QTest::newRow("window edge: duplicate")
+            << QList<int> {100, 84, 101} << QList<int> {100, 101} << 0 << 1 << 0;
+        QTest::newRow("one past the window: reset")
+            << QList<int> {100, 83, 84} << QList<int> {100, 101, 102} << 0 << 0 << 1;
+        QTest::newRow("late frame across the wrap")
+            << QList<int> {65535, 0, 65534, 1} << QList<int> {65535, 65536, 65537} << 0 << 1 << 0;
+        QTest::newRow("reset across the wrap")
+            << QList<int> {65530, 65531, 60000} << QList<int> {65530, 65531, 65532} << 0 << 0 << 1;
+        // A restart just behind the old count cannot be told from late frames until it passes it.
+        QTest::newRow("reset within the window")
+            << QList<int> {10, 11, 0, 1, 12} << QList<int> {10, 11, 12} << 0 << 2 << 0;
+        QTest::newRow("repeats") << QList<int> {7, 7, 7, 8} << QList<int> {7, 8} << 0 << 2 << 0;
+    }
+    void sequenceJumps()
+    {
+        QFETCH(QList<int>, sent);
+        QFETCH(QList<int>, delivered);
+        QFETCH(int, lost);
+        QFETCH(int, duplicated);
+        QFETCH(int, resets);
+        DaqStreamDecoder decoder;
+        std::vector<cell::RawSample> out;
+        for (int s : sent) {
+            const QByteArray f = DaqProtocol::encodeFrame(static_cast<std::uint16_t>(s), countsFor(s));
+            decoder.feed(f.constData(), f.size(), out, 0);
+        }
+        QList<int> got;
+        for (const auto &sample : out)
+            got.append(static_cast<int>(sample.sequence));
+        QCOMPARE(got, delivered);
+        QCOMPARE(int(decoder.stats().samples), int(delivered.size()));
+        QCOMPARE(int(decoder.stats().lost), lost);
+        QCOMPARE(int(decoder.stats().duplicated), duplicated);
+        QCOMPARE(int(decoder.sequenceResets()), resets);
+        // The frame after a reset is the card's, not a stale one: its counts are delivered.
+        if (resets > 0)
+            QCOMPARE(out.back().counts, countsFor(sent.back()));
+    }
+
     void resynchroniseForgetsSequence()
     {
         DaqStreamDecoder decoder;
