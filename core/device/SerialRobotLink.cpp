@@ -24,7 +24,14 @@ QString describePose(const cell::Pose &p)
 SerialRobotLink::SerialRobotLink(SerialRobotSettings settings)
     : m_settings(std::move(settings))
     , m_io(QStringLiteral("robot controller"), m_cancel)
-{ }
+{
+    m_clock.start();
+}
+
+double SerialRobotLink::elapsedSeconds() const
+{
+    return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
+}
 
 QString SerialRobotLink::description() const
 {
@@ -205,20 +212,15 @@ Expected<cell::Pose> SerialRobotLink::waitUntil(const QString &what, const std::
 Expected<cell::Pose> SerialRobotLink::moveTo(const cell::Pose &target)
 {
     const QString what = QStringLiteral("move to %1").arg(describePose(target));
-    QElapsedTimer timer;
-    timer.start();
     if (auto sent = send(AdeptProtocol::encodeMove(target), what); !sent)
         return sent.error();
     auto reached = waitUntil(what, target);
-    m_elapsedS += static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     return reached;
 }
 
 Expected<void> SerialRobotLink::setGripperClosed(bool closed)
 {
     const QString what = closed ? QStringLiteral("close gripper") : QStringLiteral("open gripper");
-    QElapsedTimer timer;
-    timer.start();
     if (auto sent
         = send(AdeptProtocol::encodeCommand(closed ? AdeptCommand::CloseGripper : AdeptCommand::OpenGripper),
                what);
@@ -227,7 +229,6 @@ Expected<void> SerialRobotLink::setGripperClosed(bool closed)
     // The controller does not answer 0x03/0x04: the `where` after them shows it alive and reading,
     // which is all that can be checked (a lost 03/04 byte goes unseen, PROTOCOLS.md).
     auto alive = query(what);
-    m_elapsedS += static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     if (!alive)
         return alive.error();
     return {};
@@ -236,12 +237,9 @@ Expected<void> SerialRobotLink::setGripperClosed(bool closed)
 Expected<cell::Pose> SerialRobotLink::home()
 {
     const QString what = QStringLiteral("home");
-    QElapsedTimer timer;
-    timer.start();
     if (auto sent = send(AdeptProtocol::encodeCommand(AdeptCommand::Home), what); !sent)
         return sent.error();
     auto reached = waitUntil(what, m_settings.homePose);
-    m_elapsedS += static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     return reached;
 }
 

@@ -7,6 +7,8 @@
 #include "core/device/SerialPortIo.h"
 #include "core/device/SerialRobotSettings.h"
 
+#include <QElapsedTimer>
+
 namespace sc::core::device {
 
 /**
@@ -34,7 +36,9 @@ public:
     Expected<cell::Pose> moveTo(const cell::Pose &target) override;
     Expected<void> setGripperClosed(bool closed) override;
     Expected<cell::Pose> home() override;
-    double elapsedSeconds() const override { return m_elapsedS; }
+    /// @brief Wall seconds since the link was made: on the real cell an assembly's cycle time is
+    /// all the time it takes (sensor reads, tares, the host's own work), not only the robot's.
+    double elapsedSeconds() const override;
 
     /// @brief Closes and opens the port again (after an unplug, when the port is back).
     Expected<void> reopen();
@@ -65,7 +69,7 @@ private:
     SerialPortIo m_io;
     AdeptResponseParser m_parser;
     bool m_wanted = false; ///< open() succeeded and close() was not called: reconnect allowed
-    double m_elapsedS = 0.0;
+    QElapsedTimer m_clock;
     quint64 m_staleBytes = 0;
     quint64 m_polls = 0;
     /// A `where` failed (silence, garbage): its answer may still come late, so the next command

@@ -118,6 +118,18 @@ private Q_SLOTS:
         QCOMPARE(link.where().error().message.contains("not open"), true);
     }
 
+    void robotClockIsWallTime()
+    {
+        // The cycle time over serial is the assembly's wall time: sensor reads and the host's
+        // own work count, not only the robot's commands. No command is sent while it waits.
+        Bench bench;
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        const double before = link.elapsedSeconds();
+        QTRY_VERIFY_WITH_TIMEOUT(link.elapsedSeconds() > before + 0.05, 10000);
+        QCOMPARE(link.polls(), 0u);
+    }
+
     void movePollsUntilReached()
     {
         device::EmulatorSettings settings;
