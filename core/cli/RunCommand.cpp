@@ -158,6 +158,7 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             out.progress(QStringLiteral("run: the shaft may still be in the hole; waiting up to %1 s for the "
                                         "robot to answer, to retract it\n")
                              .arg(session::SafeRetract::kWaitMs / 1000));
+            // On failure the abort reason says so too (JSON, database), not only this line.
             if (!session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
                                                         assembly::AssemblyGeometry {}))
                 out.progress(QStringLiteral("run: the robot did not answer: make the cell safe by hand\n"));

@@ -38,8 +38,10 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
     clock.start();
     std::optional<cell::Pose> up;
     while (!up && clock.elapsed() < waitMs) {
-        if (cancel && cancel->isCancelled())
+        if (cancel && cancel->isCancelled()) {
+            record.abortReason += notRetractedNote();
             return false;
+        }
         const qint64 tried = clock.elapsed();
         // The first answer after a silence may be owed to an earlier poll: the second is current.
         auto alive = robot.where();
@@ -53,8 +55,11 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
         if (!up && clock.elapsed() - tried < kRetryMs)
             QThread::msleep(kRetryMs); // an unplugged port fails at once: do not spin on it
     }
-    if (!up)
+    if (!up) {
+        // The record (JSON, database, panels) must not read like the endings that were retracted.
+        record.abortReason += notRetractedNote();
         return false;
+    }
     learning::MoveRecord r;
     r.index = static_cast<int>(record.moves.size());
     r.move = learning::Move(learning::MoveKind::RetractZ);

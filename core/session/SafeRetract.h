@@ -4,6 +4,8 @@
 #include "core/learning/AssemblyRecord.h"
 #include "core/learning/TuningProfile.h"
 
+#include <QString>
+
 namespace sc::core::cell {
 class RobotLink;
 }
@@ -32,12 +34,20 @@ public:
     static constexpr int kWaitMs = 10000; ///< a controller silent for 10 s is dead: leave it to the operator
     static constexpr int kRetryMs = 100; ///< pause after a try that failed at once (a closed port)
 
+    /// @brief What afterLinkFailure() appends to the abort reason when the shaft could not be
+    /// retracted.
+    static QString notRetractedNote()
+    {
+        return QStringLiteral(" (not retracted — make the cell safe by hand)");
+    }
+
     /// @brief Whether @p record ended on a link failure without its shaft known to be retracted.
     static bool needed(const learning::AssemblyRecord &record);
     /// @brief When @p record ended on a link failure and its last move is not a retract, waits
     /// up to @p waitMs for the robot to answer, retracts and appends the move to @p record
     /// (with the reading after it, when the sensor answers). Returns whether the shaft is known
-    /// to be retracted; @p cancel (optional) ends the wait at once (e-stop).
+    /// to be retracted; when not, appends notRetractedNote() to the abort reason. @p cancel
+    /// (optional) ends the wait at once (e-stop).
     static bool afterLinkFailure(learning::AssemblyRecord &record, cell::RobotLink &robot,
                                  assembly::ForceReader &forces, const learning::TuningProfile &profile,
                                  const assembly::AssemblyGeometry &geometry, int waitMs = kWaitMs,

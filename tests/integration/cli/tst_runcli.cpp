@@ -173,8 +173,29 @@ private Q_SLOTS:
         QVERIFY(!moves.isEmpty());
         for (int i = 0; i < moves.size(); ++i)
             QCOMPARE(moves[i][0].toInt(), i);
-        if (robotAnswers) // MoveOutcome::Retracted (4): the shaft is out
+        const QString reason
+            = rows(db, QStringLiteral("SELECT abort_reason FROM assemblies WHERE id = %1").arg(id))
+                  .value(0)
+                  .value(0)
+                  .toString();
+        const QString json = QJsonDocument::fromJson(r.out)
+                                 .object()
+                                 .value(QStringLiteral("assemblies"))
+                                 .toArray()
+                                 .last()
+                                 .toObject()
+                                 .value(QStringLiteral("abort_reason"))
+                                 .toString();
+        QCOMPARE(json, reason);
+        if (robotAnswers) { // MoveOutcome::Retracted (4): the shaft is out
             QVERIFY2(moves.last()[1].toInt() == 4, r.err.constData());
+            QVERIFY2(!reason.contains("not retracted"), qPrintable(reason));
+        } else {
+            // Not only stderr: the record itself must not read like a retracted ending.
+            QVERIFY2(moves.last()[1].toInt() != 4, qPrintable(reason));
+            QVERIFY2(reason.contains(QStringLiteral("not retracted — make the cell safe by hand")),
+                     qPrintable(reason));
+        }
     }
 
     void failedGripperCommandStopsTheRun()

@@ -131,6 +131,10 @@ private Q_SLOTS:
         QVERIFY(robot.m_wheres <= 2 * (waitMs / core::session::SafeRetract::kRetryMs + 1));
         QCOMPARE(rec.moves.size(), std::size_t(1));
         QCOMPARE(robot.m_moves, 0);
+        // The record says so (JSON, database), not only the caller's message.
+        QVERIFY2(rec.abortReason.endsWith(core::session::SafeRetract::notRetractedNote()),
+                 qPrintable(rec.abortReason));
+        QVERIFY(rec.abortReason.contains(QStringLiteral("make the cell safe by hand")));
     }
 
     void leavesOtherEndingsAlone_data()
@@ -156,6 +160,7 @@ private Q_SLOTS:
         QVERIFY(core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}));
         QCOMPARE(rec.moves.size(), std::size_t(1));
         QCOMPARE(robot.m_moves, 0);
+        QCOMPARE(rec.abortReason, reason); // nothing appended to an ending it leaves alone
     }
 };
 
