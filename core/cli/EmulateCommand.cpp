@@ -72,9 +72,18 @@ void EmulateCommand::configure(QCommandLineParser &parser) const
          QStringLiteral(
              "Time the emulated robot takes per move; 'where' reports intermediate poses (default 0)."),
          QStringLiteral("MS"), QStringLiteral("0")});
-    parser.addOption({QStringLiteral("part"),
-                      QStringLiteral("Assembly index whose parts the simulated cell loads (default 0)."),
-                      QStringLiteral("N"), QStringLiteral("0")});
+    parser.addOption(
+        {QStringLiteral("part"),
+         QStringLiteral(
+             "Assembly index whose parts the simulated cell loads first (default 0). Each time the "
+             "host closes the gripper after opening it (the unload after a successful assembly), the "
+             "next part is loaded, so `run --assemblies N` sees the parts of `learn --assemblies N` "
+             "with the same --seed; an aborted assembly sends no gripper command and keeps its part "
+             "(core/device/PROTOCOLS.md)."),
+         QStringLiteral("N"), QStringLiteral("0")});
+    parser.addOption({QStringLiteral("seed"),
+                      QStringLiteral("Seed of the parts' initial errors, as for learn (default 1)."),
+                      QStringLiteral("S"), QStringLiteral("1")});
 }
 
 int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out)
@@ -113,6 +122,12 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
                       .arg(parser.value(QStringLiteral("part"))));
         return kExitUsage;
     }
+    const qulonglong seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
+    if (!ok) {
+        out.error(QStringLiteral("emulate: --seed must be a non-negative integer, not '%1'")
+                      .arg(parser.value(QStringLiteral("seed"))));
+        return kExitUsage;
+    }
     double durationS = -1.0;
     if (parser.isSet(QStringLiteral("duration-s"))) {
         durationS = parser.value(QStringLiteral("duration-s")).toDouble(&ok);
@@ -136,7 +151,9 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
         return kExitUsage;
     }
 
-    auto cell = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
+    sim::SimulatedCellConfig config;
+    config.errors.seed = seed;
+    auto cell = sim::SimulatedCell::create(config);
     if (!cell) {
         out.error(cell.error());
         return kExitFailure;
@@ -152,6 +169,13 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
         std::lock_guard lock(logMutex);
         std::fprintf(stderr, "emulate: %s\n", line.toLocal8Bit().constData());
         std::fflush(stderr);
+    });
+    // Each cycle the next part, as `learn` loads part i for assembly i; the operator re-seats
+    // dislocated springs before it (Campaign does the same).
+    emulator.setNextPartHook([&shared] {
+        shared->loadPart(shared->partErrors().index + 1);
+        if (shared->dislocated())
+            shared->resetPcd();
     });
     if (auto started = emulator.start(); !started) {
         out.error(started.error());
@@ -170,6 +194,8 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                   {QStringLiteral("mode"), modeName},
                                   {QStringLiteral("rate_hz"), settings.rateHz},
                                   {QStringLiteral("move_ms"), settings.moveDurationMs},
+                                  {QStringLiteral("first_part"), static_cast<qint64>(part)},
+                                  {QStringLiteral("seed"), static_cast<qint64>(seed)},
                                   {QStringLiteral("faults"), faultTexts}});
     } else {
         out.text(QStringLiteral("robot port:  %1 (%2)").arg(emulator.robotPort(), emulator.robotPty()));

@@ -326,6 +326,7 @@ void Emulator::runRobot()
     cell::Pose motionFrom, motionTo;
     Clock motionStart = 0;
     const Clock motionNs = static_cast<Clock>(m_settings.moveDurationMs) * 1'000'000;
+    bool released = false; // the gripper was opened: closing it again takes the next shaft
     auto bump = [this](auto member) {
         std::lock_guard lock(m_statsMutex);
         ++(m_stats.*member);
@@ -366,6 +367,13 @@ void Emulator::runRobot()
         case AdeptCommand::CloseGripper:
         case AdeptCommand::OpenGripper:
             ok = m_robot.setGripperClosed(r.command == AdeptCommand::CloseGripper);
+            if (ok && r.command == AdeptCommand::OpenGripper) {
+                released = true;
+            } else if (ok && released) {
+                released = false;
+                if (m_nextPart)
+                    m_nextPart();
+            }
             break;
         case AdeptCommand::Where:
             break;

@@ -60,6 +60,11 @@ public:
     /// @brief Receives one line per notable event (faults fired, protocol errors), from the
     /// serving threads. Set before start().
     void setLogger(std::function<void(const QString &)> logger) { m_logger = std::move(logger); }
+    /// @brief Called, under the lock of the backends, when the host closes the gripper after
+    /// opening it: the assembled part was released and the next shaft taken, so the cell behind
+    /// the emulator puts the next part in (as `learn` loads part i for assembly i). Set before
+    /// start().
+    void setNextPartHook(std::function<void()> hook) { m_nextPart = std::move(hook); }
 
 private:
     struct Channel;
@@ -72,6 +77,7 @@ private:
     cell::SensorLink &m_sensor;
     EmulatorSettings m_settings;
     std::function<void(const QString &)> m_logger;
+    std::function<void()> m_nextPart;
     std::unique_ptr<Channel> m_robotChannel;
     std::unique_ptr<Channel> m_sensorChannel;
     std::mutex m_backendMutex;

@@ -17,6 +17,8 @@
 #include <QThread>
 #include <QtMath>
 
+#include <atomic>
+#include <functional>
 #include <thread>
 #include <unistd.h>
 
@@ -28,7 +30,8 @@ namespace {
 /// names (QSerialPort's lock file is named after the basename, and tests run in parallel).
 struct Bench
 {
-    explicit Bench(device::EmulatorSettings settings = {})
+    explicit Bench(device::EmulatorSettings settings = {},
+                   std::function<void(sim::SimulatedCell &)> nextPart = {})
     {
         auto created = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
         QVERIFY(created);
@@ -40,6 +43,8 @@ struct Bench
         settings.robotLinkPath = dir.filePath(QStringLiteral("robot-") + tag);
         settings.sensorLinkPath = dir.filePath(QStringLiteral("sensor-") + tag);
         emulator = std::make_unique<device::Emulator>(*robot, *sensor, settings);
+        if (nextPart)
+            emulator->setNextPartHook([this, nextPart] { nextPart(*cell); });
         auto started = emulator->start();
         QVERIFY2(started, started ? "" : qPrintable(started.error().toString()));
     }
@@ -279,6 +284,28 @@ private Q_SLOTS:
         }
     }
 
+    void emulatorLoadsTheNextPartEachCycle()
+    {
+        // Opening the gripper releases the assembled part; closing it again takes the next shaft:
+        // the cell then holds the next assembly's parts, as `learn` loads part i for assembly i.
+        std::atomic<int> loaded = 0;
+        Bench bench({}, [&](sim::SimulatedCell &cell) {
+            ++loaded;
+            cell.loadPart(cell.partErrors().index + 1);
+        });
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        QVERIFY(link.setGripperClosed(true)); // closed already: no cycle
+        QCOMPARE(loaded.load(), 0);
+        QVERIFY(link.setGripperClosed(false));
+        QCOMPARE(loaded.load(), 0);
+        QVERIFY(link.setGripperClosed(true));
+        QCOMPARE(loaded.load(), 1);
+        QCOMPARE(bench.cell->partErrors().index, std::uint64_t(1));
+        QVERIFY(link.setGripperClosed(true)); // no release in between
+        QCOMPARE(loaded.load(), 1);
+    }
+
     void linkOnWorkerThread()
     {
         // The worker creates the ports on its own thread: open, use and close all happen there.
@@ -426,6 +453,7 @@ private Q_SLOTS:
         QTest::newRow("fault") << QStringList {"--fault", "drop:robot:at=x"} << "field 'at'";
         QTest::newRow("link folder") << QStringList {"--robot-link", "/nonexistent-dir/robot"}
                                      << "does not exist";
+        QTest::newRow("seed") << QStringList {"--seed", "-3"} << "--seed must be";
     }
     void emulateCommandRefusals()
     {
