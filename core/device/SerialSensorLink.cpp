@@ -171,6 +171,8 @@ Expected<void> SerialSensorLink::waitForFrames(int waitMs, const QString &what, 
 {
     if (auto ok = ready(what); !ok)
         return ok.error();
+    const std::uint64_t corruptBefore = m_decoder.stats().corrupt;
+    const std::uint64_t junkBefore = m_decoder.discardedBytes();
     if (auto ok = drain(what); !ok)
         return ok.error();
     QDeadlineTimer deadline(waitMs);
@@ -181,6 +183,18 @@ Expected<void> SerialSensorLink::waitForFrames(int waitMs, const QString &what, 
         if (bytes->isEmpty()) {
             if (waitMs == 0)
                 return {};
+            // Bytes that never made a frame are what a wrong baud rate (or a card in the other
+            // mode) looks like; the half frame left at the end is only the last of them.
+            const std::uint64_t corrupt = m_decoder.stats().corrupt - corruptBefore;
+            const std::uint64_t junk = m_decoder.discardedBytes() - junkBefore;
+            if (corrupt > 0 || junk > 0)
+                return m_io.fail(LinkFailure::Garbage, what,
+                                 QStringLiteral("no valid frame within %1 ms: %2 frames failed the CRC, %3 "
+                                                "junk bytes — check the baud rate and the mode (polled or "
+                                                "stream)")
+                                     .arg(waitMs)
+                                     .arg(corrupt)
+                                     .arg(junk));
             if (m_decoder.pendingBytes() > 0)
                 return m_io.fail(
                     LinkFailure::ShortFrame, what,

@@ -332,6 +332,24 @@ private Q_SLOTS:
         QCOMPARE(noName.lastFailure(), LinkFailure::OpenFailed);
     }
 
+    void streamWithNoValidFrameNamesTheBaudRate()
+    {
+        // Bytes keep coming but none makes a frame: what a wrong baud rate looks like. The error
+        // must say so, not report the last half frame as the problem.
+        Bench bench(QStringLiteral("corrupt:sensor:every=1"), device::SensorMode::Streaming);
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Streaming, 200));
+        QVERIFY(link.open());
+        auto sample = link.read();
+        QVERIFY(!sample);
+        QCOMPARE(link.lastFailure(), LinkFailure::Garbage);
+        const QString message = sample.error().message;
+        QVERIFY2(message.contains(QStringLiteral("no valid frame within 200 ms"))
+                     && message.contains(QStringLiteral("failed the CRC"))
+                     && message.contains(QStringLiteral("check the baud rate")),
+                 qPrintable(message));
+        QVERIFY(link.stats().corrupt > 0u);
+    }
+
     void sensorPolledFaults_data()
     {
         QTest::addColumn<QString>("fault");
