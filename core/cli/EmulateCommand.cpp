@@ -7,6 +7,7 @@
 #include "core/sim/SimulatedSensorLink.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QJsonArray>
 #include <QSocketNotifier>
@@ -32,6 +33,9 @@ extern "C" void onTerminationSignal(int signal)
     if (g_signalPipe[1] >= 0)
         (void)!::write(g_signalPipe[1], &byte, 1);
 }
+
+constexpr qint64 kLogWindowMs = 1000;
+constexpr int kLogLinesPerWindow = 10;
 
 QString faultGrammar()
 {
@@ -164,9 +168,30 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
     sim::SimulatedSensorLink sensor(shared);
 
     device::Emulator emulator(robot, sensor, settings);
+    // A fault on every frame at 20 kHz would be 20,000 lines a second: a few lines a second are
+    // printed, the rest counted and summarised (the exit statistics count every fault).
     std::mutex logMutex;
-    emulator.setLogger([&logMutex](const QString &line) {
+    QElapsedTimer logWindow;
+    logWindow.start();
+    int linesInWindow = 0;
+    std::uint64_t suppressed = 0;
+    const auto flushSuppressed = [&] {
+        if (suppressed > 0)
+            std::fprintf(stderr, "emulate: … %llu more lines like these not shown\n",
+                         static_cast<unsigned long long>(suppressed));
+        suppressed = 0;
+    };
+    emulator.setLogger([&](const QString &line) {
         std::lock_guard lock(logMutex);
+        if (logWindow.elapsed() >= kLogWindowMs) {
+            flushSuppressed();
+            logWindow.restart();
+            linesInWindow = 0;
+        }
+        if (++linesInWindow > kLogLinesPerWindow) {
+            ++suppressed;
+            return;
+        }
         std::fprintf(stderr, "emulate: %s\n", line.toLocal8Bit().constData());
         std::fflush(stderr);
     });
@@ -301,6 +326,10 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
     ::close(g_signalPipe[1]);
     g_signalPipe[0] = g_signalPipe[1] = -1;
     emulator.stop();
+    {
+        std::lock_guard lock(logMutex);
+        flushSuppressed();
+    }
     if (signalSeen)
         std::fprintf(stderr, "emulate: stopped by signal %d\n", signalSeen);
     printStats();

@@ -55,6 +55,13 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             return kExitUsage;
         }
     }
+    for (const char *port : {"robot-port", "sensor-port"}) {
+        if (parser.value(QString::fromLatin1(port)).isEmpty()) {
+            out.error(
+                QStringLiteral("run: --%1 must name a port, not be empty").arg(QString::fromLatin1(port)));
+            return kExitUsage;
+        }
+    }
     bool ok = false;
     const int n = parser.value(QStringLiteral("assemblies")).toInt(&ok);
     if (!ok || n < 1 || n > 100000) {

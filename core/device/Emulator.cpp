@@ -174,7 +174,10 @@ Expected<void> Emulator::validate(const EmulatorSettings &settings)
     if (settings.moveDurationMs < 0)
         return calibration::makeError(QStringLiteral("move duration must not be negative"), {}, 0,
                                       QStringLiteral("move-ms"));
-    if (!settings.robotLinkPath.isEmpty() && settings.robotLinkPath == settings.sensorLinkPath)
+    // "X" and "./X" are one file: compared as absolute, clean paths.
+    const auto absolute = [](const QString &p) { return QDir::cleanPath(QFileInfo(p).absoluteFilePath()); };
+    if (!settings.robotLinkPath.isEmpty() && !settings.sensorLinkPath.isEmpty()
+        && absolute(settings.robotLinkPath) == absolute(settings.sensorLinkPath))
         return calibration::makeError(QStringLiteral("robot and sensor links need different paths"),
                                       settings.robotLinkPath, 0, QStringLiteral("sensor-link"));
     for (const QString &p : {settings.robotLinkPath, settings.sensorLinkPath}) {

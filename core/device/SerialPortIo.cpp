@@ -1,5 +1,6 @@
 #include "core/device/SerialPortIo.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QSerialPort>
 
@@ -7,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <sys/file.h>
+#include <sys/stat.h>
 
 namespace sc::core::device {
 
@@ -55,6 +57,16 @@ Expected<void> SerialPortIo::open(const SerialSettings &settings)
                     QStringLiteral("no such port (unplugged, or the emulator is not running): %1")
                         .arg(info.filePath()));
     const QString device = info.canonicalFilePath();
+    struct stat st
+    {
+    };
+    if (::stat(QFile::encodeName(device).constData(), &st) != 0 || !S_ISCHR(st.st_mode))
+        return fail(LinkFailure::OpenFailed, what,
+                    QStringLiteral("not a serial port: %1 is %2")
+                        .arg(device,
+                             info.isDir()        ? QStringLiteral("a folder")
+                                 : info.isFile() ? QStringLiteral("a regular file")
+                                                 : QStringLiteral("not a character device")));
     auto port = std::make_unique<QSerialPort>();
     port->setPortName(device);
     if (!port->open(QIODevice::ReadWrite)) {
@@ -114,13 +126,28 @@ bool SerialPortIo::isOpen() const
 
 Error SerialPortIo::portLost(const QString &what)
 {
-    const QString detail = m_port ? m_port->errorString() : QStringLiteral("port closed");
-    const int code = m_port ? static_cast<int>(m_port->error()) : 0;
+    // On a hang-up QSerialPort's text is whatever errno last held ("Inappropriate ioctl for
+    // device" from an earlier ioctl), so a read or resource error is named, not quoted.
+    QString cause = QStringLiteral("port closed");
+    if (m_port) {
+        switch (m_port->error()) {
+        case QSerialPort::ReadError:
+            cause = QStringLiteral("read failed");
+            break;
+        case QSerialPort::ResourceError:
+            cause = QStringLiteral("the device went away");
+            break;
+        case QSerialPort::WriteError:
+            cause = QStringLiteral("write failed: %1").arg(m_port->errorString());
+            break;
+        default:
+            cause = m_port->errorString();
+            break;
+        }
+    }
     close();
     return fail(LinkFailure::Disconnected, what,
-                QStringLiteral("port lost (unplugged or closed by the other side; QSerialPort error %1: %2)")
-                    .arg(code)
-                    .arg(detail));
+                QStringLiteral("port lost (unplugged or closed by the other side: %1)").arg(cause));
 }
 
 Expected<void> SerialPortIo::write(const QByteArray &bytes, const QString &what)

@@ -226,6 +226,10 @@ private Q_SLOTS:
         QVERIFY(!lost);
         QCOMPARE(link.lastFailure(), LinkFailure::Disconnected);
         QVERIFY2(lost.error().message.contains("port lost"), qPrintable(lost.error().toString()));
+        // No errno left over from an earlier call ("Inappropriate ioctl for device").
+        QVERIFY2(!lost.error().message.contains("ioctl")
+                     && !lost.error().message.contains("QSerialPort error"),
+                 qPrintable(lost.error().toString()));
         QVERIFY(!link.isOpen());
         // While the port is away, calls fail fast naming it; then the link reopens by itself.
         {
@@ -330,6 +334,34 @@ private Q_SLOTS:
         device::SerialRobotLink noName(unnamed);
         QVERIFY(!noName.open());
         QCOMPARE(noName.lastFailure(), LinkFailure::OpenFailed);
+    }
+
+    void notASerialPort_data()
+    {
+        QTest::addColumn<QString>("kind");
+        QTest::newRow("regular file") << "a regular file";
+        QTest::newRow("folder") << "a folder";
+    }
+    void notASerialPort()
+    {
+        QFETCH(QString, kind);
+        QTemporaryDir dir;
+        QString path = dir.path();
+        if (kind == QLatin1String("a regular file")) {
+            path = dir.filePath(QStringLiteral("port.txt"));
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("not a tty\n");
+        }
+        device::SerialRobotSettings s;
+        s.serial.portName = path;
+        device::SerialRobotLink link(s);
+        auto opened = link.open();
+        QVERIFY(!opened);
+        QCOMPARE(link.lastFailure(), LinkFailure::OpenFailed);
+        QVERIFY2(opened.error().message.contains(QStringLiteral("not a serial port"))
+                     && opened.error().message.contains(kind),
+                 qPrintable(opened.error().toString()));
     }
 
     void streamWithNoValidFrameNamesTheBaudRate()

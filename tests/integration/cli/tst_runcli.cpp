@@ -241,6 +241,32 @@ private Q_SLOTS:
         QCOMPARE(stored[0][0].toInt(), 1);
         QCOMPARE(stored[1][0].toInt(), 0);
     }
+
+    void emptyPortIsAUsageError_data()
+    {
+        QTest::addColumn<QString>("option");
+        QTest::newRow("robot") << "--robot-port";
+        QTest::newRow("sensor") << "--sensor-port";
+    }
+    void emptyPortIsAUsageError()
+    {
+        QFETCH(QString, option);
+        QTemporaryDir dir;
+        QStringList args {QStringLiteral("run"),
+                          QStringLiteral("--robot-port"),
+                          QStringLiteral("/dev/null"),
+                          QStringLiteral("--sensor-port"),
+                          QStringLiteral("/dev/null"),
+                          QStringLiteral("--assemblies"),
+                          QStringLiteral("1"),
+                          QStringLiteral("--db"),
+                          dir.filePath(QStringLiteral("u.db"))};
+        args[args.indexOf(option) + 1] = QString();
+        const Run r = cli(args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains((option.mid(2) + QStringLiteral(" must name a port")).toUtf8()),
+                 r.err.constData());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestRunCli)

@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -389,6 +390,30 @@ private Q_SLOTS:
         QVERIFY(after.error().toString().contains(robotPath));
     }
 
+    void emulateSummarisesAFaultStorm()
+    {
+        // A fault on every frame is 2000 log lines a second: a few are printed, the rest counted.
+        QTemporaryDir dir;
+        QProcess emulate;
+        emulate.start(QStringLiteral(SPLINECELL_CLI_PATH),
+                      {QStringLiteral("emulate"), QStringLiteral("--mode"), QStringLiteral("stream"),
+                       QStringLiteral("--rate"), QStringLiteral("2000"), QStringLiteral("--fault"),
+                       QStringLiteral("corrupt:sensor:every=1"), QStringLiteral("--robot-link"),
+                       dir.filePath(QStringLiteral("storm-robot")), QStringLiteral("--sensor-link"),
+                       dir.filePath(QStringLiteral("storm-sensor")), QStringLiteral("--duration-s"),
+                       QStringLiteral("1")});
+        emulate.closeWriteChannel();
+        QVERIFY(emulate.waitForFinished(30000));
+        QCOMPARE(emulate.exitCode(), 0);
+        const QString err = QString::fromLocal8Bit(emulate.readAllStandardError());
+        const auto faultLines = err.count(QStringLiteral("sensor: fault corrupt"));
+        QVERIFY2(faultLines >= 1 && faultLines <= 30, qPrintable(err.left(2000)));
+        QVERIFY2(err.contains(QStringLiteral("more lines like these not shown")), qPrintable(err.left(2000)));
+        // The statistics still count every fault.
+        const auto fired = QRegularExpression(QStringLiteral("faults fired (\\d+)")).match(err);
+        QVERIFY2(fired.hasMatch() && fired.captured(1).toInt() > faultLines, qPrintable(err.right(600)));
+    }
+
     void emulatorRefusesBadSettings_data()
     {
         QTest::addColumn<double>("rate");
@@ -402,6 +427,9 @@ private Q_SLOTS:
         QTest::newRow("same paths") << 1000.0 << 0 << "/tmp/x"
                                     << "/tmp/x"
                                     << "sensor-link";
+        QTest::newRow("same file, two spellings") << 1000.0 << 0 << "/tmp/x"
+                                                  << "/tmp/./y/../x"
+                                                  << "sensor-link";
         QTest::newRow("missing folder") << 1000.0 << 0 << "/nonexistent-dir/r" << QString() << "";
     }
     void emulatorRefusesBadSettings()
@@ -453,6 +481,9 @@ private Q_SLOTS:
         QTest::newRow("fault") << QStringList {"--fault", "drop:robot:at=x"} << "field 'at'";
         QTest::newRow("link folder") << QStringList {"--robot-link", "/nonexistent-dir/robot"}
                                      << "does not exist";
+        QTest::newRow("one link, two spellings")
+            << QStringList {"--robot-link", "splinecell-x", "--sensor-link", "./splinecell-x"}
+            << "need different paths";
         QTest::newRow("seed") << QStringList {"--seed", "-3"} << "--seed must be";
     }
     void emulateCommandRefusals()
