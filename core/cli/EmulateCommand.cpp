@@ -7,6 +7,7 @@
 #include "core/sim/SimulatedSensorLink.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QJsonArray>
 #include <QSocketNotifier>
@@ -32,6 +33,9 @@ extern "C" void onTerminationSignal(int signal)
     if (g_signalPipe[1] >= 0)
         (void)!::write(g_signalPipe[1], &byte, 1);
 }
+
+constexpr qint64 kLogWindowMs = 1000;
+constexpr int kLogLinesPerWindow = 10;
 
 QString faultGrammar()
 {
@@ -72,9 +76,18 @@ void EmulateCommand::configure(QCommandLineParser &parser) const
          QStringLiteral(
              "Time the emulated robot takes per move; 'where' reports intermediate poses (default 0)."),
          QStringLiteral("MS"), QStringLiteral("0")});
-    parser.addOption({QStringLiteral("part"),
-                      QStringLiteral("Assembly index whose parts the simulated cell loads (default 0)."),
-                      QStringLiteral("N"), QStringLiteral("0")});
+    parser.addOption(
+        {QStringLiteral("part"),
+         QStringLiteral(
+             "Assembly index whose parts the simulated cell loads first (default 0). Each time the "
+             "host closes the gripper after opening it (the unload after a successful assembly), the "
+             "next part is loaded, so `run --assemblies N` sees the parts of `learn --assemblies N` "
+             "with the same --seed; an aborted assembly sends no gripper command and keeps its part "
+             "(core/device/PROTOCOLS.md)."),
+         QStringLiteral("N"), QStringLiteral("0")});
+    parser.addOption({QStringLiteral("seed"),
+                      QStringLiteral("Seed of the parts' initial errors, as for learn (default 1)."),
+                      QStringLiteral("S"), QStringLiteral("1")});
 }
 
 int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out)
@@ -113,6 +126,12 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
                       .arg(parser.value(QStringLiteral("part"))));
         return kExitUsage;
     }
+    const qulonglong seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
+    if (!ok) {
+        out.error(QStringLiteral("emulate: --seed must be a non-negative integer, not '%1'")
+                      .arg(parser.value(QStringLiteral("seed"))));
+        return kExitUsage;
+    }
     double durationS = -1.0;
     if (parser.isSet(QStringLiteral("duration-s"))) {
         durationS = parser.value(QStringLiteral("duration-s")).toDouble(&ok);
@@ -136,7 +155,9 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
         return kExitUsage;
     }
 
-    auto cell = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
+    sim::SimulatedCellConfig config;
+    config.errors.seed = seed;
+    auto cell = sim::SimulatedCell::create(config);
     if (!cell) {
         out.error(cell.error());
         return kExitFailure;
@@ -147,11 +168,39 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
     sim::SimulatedSensorLink sensor(shared);
 
     device::Emulator emulator(robot, sensor, settings);
+    // A fault on every frame at 20 kHz would be 20,000 lines a second: a few lines a second are
+    // printed, the rest counted and summarised (the exit statistics count every fault).
     std::mutex logMutex;
-    emulator.setLogger([&logMutex](const QString &line) {
+    QElapsedTimer logWindow;
+    logWindow.start();
+    int linesInWindow = 0;
+    std::uint64_t suppressed = 0;
+    const auto flushSuppressed = [&] {
+        if (suppressed > 0)
+            std::fprintf(stderr, "emulate: … %llu more lines like these not shown\n",
+                         static_cast<unsigned long long>(suppressed));
+        suppressed = 0;
+    };
+    emulator.setLogger([&](const QString &line) {
         std::lock_guard lock(logMutex);
+        if (logWindow.elapsed() >= kLogWindowMs) {
+            flushSuppressed();
+            logWindow.restart();
+            linesInWindow = 0;
+        }
+        if (++linesInWindow > kLogLinesPerWindow) {
+            ++suppressed;
+            return;
+        }
         std::fprintf(stderr, "emulate: %s\n", line.toLocal8Bit().constData());
         std::fflush(stderr);
+    });
+    // Each cycle the next part, as `learn` loads part i for assembly i; the operator re-seats
+    // dislocated springs before it (Campaign does the same).
+    emulator.setNextPartHook([&shared] {
+        shared->loadPart(shared->partErrors().index + 1);
+        if (shared->dislocated())
+            shared->resetPcd();
     });
     if (auto started = emulator.start(); !started) {
         out.error(started.error());
@@ -170,6 +219,8 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                   {QStringLiteral("mode"), modeName},
                                   {QStringLiteral("rate_hz"), settings.rateHz},
                                   {QStringLiteral("move_ms"), settings.moveDurationMs},
+                                  {QStringLiteral("first_part"), static_cast<qint64>(part)},
+                                  {QStringLiteral("seed"), static_cast<qint64>(seed)},
                                   {QStringLiteral("faults"), faultTexts}});
     } else {
         out.text(QStringLiteral("robot port:  %1 (%2)").arg(emulator.robotPort(), emulator.robotPty()));
@@ -275,6 +326,10 @@ int EmulateCommand::run(const QCommandLineParser &parser, const QStringList &pos
     ::close(g_signalPipe[1]);
     g_signalPipe[0] = g_signalPipe[1] = -1;
     emulator.stop();
+    {
+        std::lock_guard lock(logMutex);
+        flushSuppressed();
+    }
     if (signalSeen)
         std::fprintf(stderr, "emulate: stopped by signal %d\n", signalSeen);
     printStats();

@@ -55,6 +55,13 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             return kExitUsage;
         }
     }
+    for (const char *port : {"robot-port", "sensor-port"}) {
+        if (parser.value(QString::fromLatin1(port)).isEmpty()) {
+            out.error(
+                QStringLiteral("run: --%1 must name a port, not be empty").arg(QString::fromLatin1(port)));
+            return kExitUsage;
+        }
+    }
     bool ok = false;
     const int n = parser.value(QStringLiteral("assemblies")).toInt(&ok);
     if (!ok || n < 1 || n > 100000) {
@@ -158,6 +165,7 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
             out.progress(QStringLiteral("run: the shaft may still be in the hole; waiting up to %1 s for the "
                                         "robot to answer, to retract it\n")
                              .arg(session::SafeRetract::kWaitMs / 1000));
+            // On failure the abort reason says so too (JSON, database), not only this line.
             if (!session::SafeRetract::afterLinkFailure(rec, robot, forces, profile,
                                                         assembly::AssemblyGeometry {}))
                 out.progress(QStringLiteral("run: the robot did not answer: make the cell safe by hand\n"));
@@ -177,6 +185,26 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
         if (rec.abortReason.startsWith(assembly::AssemblyController::abortLink())) {
             // The cell is made safe as far as the robot answers; no further part is started.
             out.error(QStringLiteral("run: assembly %1: %2").arg(i).arg(rec.abortReason));
+            exit = kExitFailure;
+            break;
+        }
+        if (rec.abortReason.startsWith(assembly::AssemblyController::abortDislocated())) {
+            // On the real cell only the operator re-seats the springs (learn's simulated cell does
+            // it before the next part). A shaft that was never gripped (a lost close-gripper byte,
+            // which the controller does not confirm: PROTOCOLS.md) ends the same way.
+            out.error(QStringLiteral("run: assembly %1: %2: re-seat the PCD's springs and check that the "
+                                     "gripper holds a shaft; no further part is started")
+                          .arg(i)
+                          .arg(rec.abortReason));
+            exit = kExitFailure;
+            break;
+        }
+        if (const auto &unload = controller.unloadFailure()) {
+            // The part went in, but the gripper may still hold it, or hold no next shaft.
+            out.error(QStringLiteral("run: assembly %1 went in, but unloading it failed (%2: %3); no further "
+                                     "part is started: check the gripper and make the cell safe by hand")
+                          .arg(i)
+                          .arg(assembly::AssemblyController::abortLink(), unload->message));
             exit = kExitFailure;
             break;
         }

@@ -174,7 +174,10 @@ Expected<void> Emulator::validate(const EmulatorSettings &settings)
     if (settings.moveDurationMs < 0)
         return calibration::makeError(QStringLiteral("move duration must not be negative"), {}, 0,
                                       QStringLiteral("move-ms"));
-    if (!settings.robotLinkPath.isEmpty() && settings.robotLinkPath == settings.sensorLinkPath)
+    // "X" and "./X" are one file: compared as absolute, clean paths.
+    const auto absolute = [](const QString &p) { return QDir::cleanPath(QFileInfo(p).absoluteFilePath()); };
+    if (!settings.robotLinkPath.isEmpty() && !settings.sensorLinkPath.isEmpty()
+        && absolute(settings.robotLinkPath) == absolute(settings.sensorLinkPath))
         return calibration::makeError(QStringLiteral("robot and sensor links need different paths"),
                                       settings.robotLinkPath, 0, QStringLiteral("sensor-link"));
     for (const QString &p : {settings.robotLinkPath, settings.sensorLinkPath}) {
@@ -326,6 +329,7 @@ void Emulator::runRobot()
     cell::Pose motionFrom, motionTo;
     Clock motionStart = 0;
     const Clock motionNs = static_cast<Clock>(m_settings.moveDurationMs) * 1'000'000;
+    bool released = false; // the gripper was opened: closing it again takes the next shaft
     auto bump = [this](auto member) {
         std::lock_guard lock(m_statsMutex);
         ++(m_stats.*member);
@@ -366,6 +370,13 @@ void Emulator::runRobot()
         case AdeptCommand::CloseGripper:
         case AdeptCommand::OpenGripper:
             ok = m_robot.setGripperClosed(r.command == AdeptCommand::CloseGripper);
+            if (ok && r.command == AdeptCommand::OpenGripper) {
+                released = true;
+            } else if (ok && released) {
+                released = false;
+                if (m_nextPart)
+                    m_nextPart();
+            }
             break;
         case AdeptCommand::Where:
             break;

@@ -1,9 +1,14 @@
 #include "core/device/SerialPortIo.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QSerialPort>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sys/file.h>
+#include <sys/stat.h>
 
 namespace sc::core::device {
 
@@ -24,6 +29,15 @@ Error SerialPortIo::fail(LinkFailure failure, const QString &what, const QString
                                   m_settings.portName);
 }
 
+QString SerialPortIo::systemLocation(const QString &portName)
+{
+    // QSerialPort's own rule: a bare name ("ttyUSB0") is a device in /dev, a path is a path.
+    if (portName.startsWith(QLatin1Char('/')) || portName.startsWith(QLatin1String("./"))
+        || portName.startsWith(QLatin1String("../")))
+        return portName;
+    return QStringLiteral("/dev/") + portName;
+}
+
 Expected<void> SerialPortIo::open(const SerialSettings &settings)
 {
     close();
@@ -34,21 +48,51 @@ Expected<void> SerialPortIo::open(const SerialSettings &settings)
     if (settings.baudRate <= 0)
         return fail(LinkFailure::OpenFailed, what,
                     QStringLiteral("baud rate %1 is not positive").arg(settings.baudRate));
+    // One device, one owner, whatever it is called: QSerialPort's lock file is named after the
+    // path given (a symlink and its target get two), and root ignores TIOCEXCL. So the device is
+    // opened by its resolved path and flock()ed below.
+    const QFileInfo info(systemLocation(settings.portName));
+    if (!info.exists())
+        return fail(LinkFailure::NotFound, what,
+                    QStringLiteral("no such port (unplugged, or the emulator is not running): %1")
+                        .arg(info.filePath()));
+    const QString device = info.canonicalFilePath();
+    struct stat st
+    {
+    };
+    if (::stat(QFile::encodeName(device).constData(), &st) != 0 || !S_ISCHR(st.st_mode))
+        return fail(LinkFailure::OpenFailed, what,
+                    QStringLiteral("not a serial port: %1 is %2")
+                        .arg(device,
+                             info.isDir()        ? QStringLiteral("a folder")
+                                 : info.isFile() ? QStringLiteral("a regular file")
+                                                 : QStringLiteral("not a character device")));
     auto port = std::make_unique<QSerialPort>();
-    port->setPortName(settings.portName);
+    port->setPortName(device);
     if (!port->open(QIODevice::ReadWrite)) {
         const auto error = port->error();
         const QString detail = port->errorString();
-        if (error == QSerialPort::DeviceNotFoundError
-            || (!QFileInfo::exists(settings.portName) && settings.portName.startsWith(QLatin1Char('/'))))
+        if (error == QSerialPort::DeviceNotFoundError || !QFileInfo::exists(device))
             return fail(
                 LinkFailure::NotFound, what,
                 QStringLiteral("no such port (unplugged, or the emulator is not running): %1").arg(detail));
         if (error == QSerialPort::PermissionError)
-            return fail(
-                LinkFailure::Busy, what,
-                QStringLiteral("port busy (held by another program) or not permitted: %1").arg(detail));
+            return fail(LinkFailure::Busy, what,
+                        QStringLiteral("port busy (held by another program) or not permitted: %1 (%2)")
+                            .arg(detail, device));
         return fail(LinkFailure::OpenFailed, what, detail);
+    }
+    if (::flock(static_cast<int>(port->handle()), LOCK_EX | LOCK_NB) != 0) {
+        const int e = errno;
+        port->close();
+        if (e == EWOULDBLOCK)
+            return fail(LinkFailure::Busy, what,
+                        QStringLiteral("port busy: %1 is held by another program (another run on the "
+                                       "same device, perhaps under another name)")
+                            .arg(device));
+        return fail(
+            LinkFailure::OpenFailed, what,
+            QStringLiteral("cannot lock %1: %2").arg(device, QString::fromLocal8Bit(std::strerror(e))));
     }
     const bool configured = port->setBaudRate(settings.baudRate) && port->setDataBits(settings.dataBits)
         && port->setParity(settings.parity) && port->setStopBits(settings.stopBits)
@@ -82,13 +126,28 @@ bool SerialPortIo::isOpen() const
 
 Error SerialPortIo::portLost(const QString &what)
 {
-    const QString detail = m_port ? m_port->errorString() : QStringLiteral("port closed");
-    const int code = m_port ? static_cast<int>(m_port->error()) : 0;
+    // On a hang-up QSerialPort's text is whatever errno last held ("Inappropriate ioctl for
+    // device" from an earlier ioctl), so a read or resource error is named, not quoted.
+    QString cause = QStringLiteral("port closed");
+    if (m_port) {
+        switch (m_port->error()) {
+        case QSerialPort::ReadError:
+            cause = QStringLiteral("read failed");
+            break;
+        case QSerialPort::ResourceError:
+            cause = QStringLiteral("the device went away");
+            break;
+        case QSerialPort::WriteError:
+            cause = QStringLiteral("write failed: %1").arg(m_port->errorString());
+            break;
+        default:
+            cause = m_port->errorString();
+            break;
+        }
+    }
     close();
     return fail(LinkFailure::Disconnected, what,
-                QStringLiteral("port lost (unplugged or closed by the other side; QSerialPort error %1: %2)")
-                    .arg(code)
-                    .arg(detail));
+                QStringLiteral("port lost (unplugged or closed by the other side: %1)").arg(cause));
 }
 
 Expected<void> SerialPortIo::write(const QByteArray &bytes, const QString &what)

@@ -7,6 +7,8 @@
 #include "core/device/SerialPortIo.h"
 #include "core/device/SerialRobotSettings.h"
 
+#include <QElapsedTimer>
+
 namespace sc::core::device {
 
 /**
@@ -14,8 +16,9 @@ namespace sc::core::device {
  *
  * Synchronous and bounded: every call returns within its timeouts, or at once after cancel()
  * from another thread. Move and home completion is confirmed by polling `where` until the pose
- * is within tolerance; gripper commands (which the controller does not answer) are confirmed
- * by a `where` that proves the controller is alive and has read them. Open on the thread that
+ * is within tolerance; gripper commands (which the controller does not answer) are followed by
+ * a `where` that shows the controller alive and reading: a silence there fails the command,
+ * but a lost 03/04 byte cannot be seen (PROTOCOLS.md). Open on the thread that
  * uses the link (the QSerialPort is created in open()). After an unplug the port is closed and,
  * with autoReconnect, every call first tries to reopen it.
  */
@@ -33,7 +36,9 @@ public:
     Expected<cell::Pose> moveTo(const cell::Pose &target) override;
     Expected<void> setGripperClosed(bool closed) override;
     Expected<cell::Pose> home() override;
-    double elapsedSeconds() const override { return m_elapsedS; }
+    /// @brief Wall seconds since the link was made: on the real cell an assembly's cycle time is
+    /// all the time it takes (sensor reads, tares, the host's own work), not only the robot's.
+    double elapsedSeconds() const override;
 
     /// @brief Closes and opens the port again (after an unplug, when the port is back).
     Expected<void> reopen();
@@ -64,7 +69,7 @@ private:
     SerialPortIo m_io;
     AdeptResponseParser m_parser;
     bool m_wanted = false; ///< open() succeeded and close() was not called: reconnect allowed
-    double m_elapsedS = 0.0;
+    QElapsedTimer m_clock;
     quint64 m_staleBytes = 0;
     quint64 m_polls = 0;
     /// A `where` failed (silence, garbage): its answer may still come late, so the next command

@@ -6,6 +6,7 @@
 #include "core/sim/SimulatedSensorLink.h"
 
 #include <QDeadlineTimer>
+#include <QFile>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -225,6 +226,10 @@ private Q_SLOTS:
         QVERIFY(!lost);
         QCOMPARE(link.lastFailure(), LinkFailure::Disconnected);
         QVERIFY2(lost.error().message.contains("port lost"), qPrintable(lost.error().toString()));
+        // No errno left over from an earlier call ("Inappropriate ioctl for device").
+        QVERIFY2(!lost.error().message.contains("ioctl")
+                     && !lost.error().message.contains("QSerialPort error"),
+                 qPrintable(lost.error().toString()));
         QVERIFY(!link.isOpen());
         // While the port is away, calls fail fast naming it; then the link reopens by itself.
         {
@@ -292,6 +297,27 @@ private Q_SLOTS:
         QCOMPARE(second.lastFailure(), LinkFailure::Busy);
         QVERIFY2(busy.error().message.contains("busy"), qPrintable(busy.error().toString()));
         QCOMPARE(busy.error().file, bench.emulator->robotPort());
+        // The same device under other names: its /dev/pts path, and a second symlink to it. Lock
+        // files named after the path would give each name its own, and root ignores TIOCEXCL.
+        const QString alias = bench.dir.filePath(QStringLiteral("alias"));
+        QVERIFY(QFile::link(bench.emulator->robotPty(), alias));
+        for (const QString &name : {bench.emulator->robotPty(), alias}) {
+            device::SerialRobotSettings other = bench.robotSettings();
+            other.serial.portName = name;
+            device::SerialRobotLink again(other);
+            auto refused = again.open();
+            QVERIFY2(!refused, qPrintable(name));
+            QCOMPARE(again.lastFailure(), LinkFailure::Busy);
+            QVERIFY2(refused.error().message.contains("port busy"), qPrintable(refused.error().toString()));
+            QCOMPARE(refused.error().file, name);
+        }
+        first.close();
+        // Released with the port: the next owner may take it under any name.
+        device::SerialRobotSettings viaAlias = bench.robotSettings();
+        viaAlias.serial.portName = alias;
+        device::SerialRobotLink next(viaAlias);
+        QVERIFY(next.open());
+        QVERIFY(next.where());
 
         device::SerialRobotSettings missing;
         missing.serial.portName = bench.dir.filePath(QStringLiteral("no-such-port"));
@@ -308,6 +334,52 @@ private Q_SLOTS:
         device::SerialRobotLink noName(unnamed);
         QVERIFY(!noName.open());
         QCOMPARE(noName.lastFailure(), LinkFailure::OpenFailed);
+    }
+
+    void notASerialPort_data()
+    {
+        QTest::addColumn<QString>("kind");
+        QTest::newRow("regular file") << "a regular file";
+        QTest::newRow("folder") << "a folder";
+    }
+    void notASerialPort()
+    {
+        QFETCH(QString, kind);
+        QTemporaryDir dir;
+        QString path = dir.path();
+        if (kind == QLatin1String("a regular file")) {
+            path = dir.filePath(QStringLiteral("port.txt"));
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("not a tty\n");
+        }
+        device::SerialRobotSettings s;
+        s.serial.portName = path;
+        device::SerialRobotLink link(s);
+        auto opened = link.open();
+        QVERIFY(!opened);
+        QCOMPARE(link.lastFailure(), LinkFailure::OpenFailed);
+        QVERIFY2(opened.error().message.contains(QStringLiteral("not a serial port"))
+                     && opened.error().message.contains(kind),
+                 qPrintable(opened.error().toString()));
+    }
+
+    void streamWithNoValidFrameNamesTheBaudRate()
+    {
+        // Bytes keep coming but none makes a frame: what a wrong baud rate looks like. The error
+        // must say so, not report the last half frame as the problem.
+        Bench bench(QStringLiteral("corrupt:sensor:every=1"), device::SensorMode::Streaming);
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Streaming, 200));
+        QVERIFY(link.open());
+        auto sample = link.read();
+        QVERIFY(!sample);
+        QCOMPARE(link.lastFailure(), LinkFailure::Garbage);
+        const QString message = sample.error().message;
+        QVERIFY2(message.contains(QStringLiteral("no valid frame within 200 ms"))
+                     && message.contains(QStringLiteral("failed the CRC"))
+                     && message.contains(QStringLiteral("check the baud rate")),
+                 qPrintable(message));
+        QVERIFY(link.stats().corrupt > 0u);
     }
 
     void sensorPolledFaults_data()

@@ -11,12 +11,16 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
 #include <QtMath>
 
+#include <atomic>
+#include <functional>
+#include <thread>
 #include <unistd.h>
 
 using namespace sc::core;
@@ -27,7 +31,8 @@ namespace {
 /// names (QSerialPort's lock file is named after the basename, and tests run in parallel).
 struct Bench
 {
-    explicit Bench(device::EmulatorSettings settings = {})
+    explicit Bench(device::EmulatorSettings settings = {},
+                   std::function<void(sim::SimulatedCell &)> nextPart = {})
     {
         auto created = sim::SimulatedCell::create(sim::SimulatedCellConfig {});
         QVERIFY(created);
@@ -39,6 +44,8 @@ struct Bench
         settings.robotLinkPath = dir.filePath(QStringLiteral("robot-") + tag);
         settings.sensorLinkPath = dir.filePath(QStringLiteral("sensor-") + tag);
         emulator = std::make_unique<device::Emulator>(*robot, *sensor, settings);
+        if (nextPart)
+            emulator->setNextPartHook([this, nextPart] { nextPart(*cell); });
         auto started = emulator->start();
         QVERIFY2(started, started ? "" : qPrintable(started.error().toString()));
     }
@@ -115,6 +122,18 @@ private Q_SLOTS:
         link.close();
         QVERIFY(!link.isOpen());
         QCOMPARE(link.where().error().message.contains("not open"), true);
+    }
+
+    void robotClockIsWallTime()
+    {
+        // The cycle time over serial is the assembly's wall time: sensor reads and the host's
+        // own work count, not only the robot's commands. No command is sent while it waits.
+        Bench bench;
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        const double before = link.elapsedSeconds();
+        QTRY_VERIFY_WITH_TIMEOUT(link.elapsedSeconds() > before + 0.05, 10000);
+        QCOMPARE(link.polls(), 0u);
     }
 
     void movePollsUntilReached()
@@ -228,6 +247,66 @@ private Q_SLOTS:
         QCOMPARE(st.corrupt, 0u);
     }
 
+    void streamReadIsMeasuredAfterTheCall()
+    {
+        // At 20 kHz frames pile up while the host is busy elsewhere (a move, a computation); a
+        // pseudo-terminal hands them over 4095 bytes a read. The reading must be one the card
+        // sent after read() was called, not the newest of the first chunk (a move behind).
+        device::EmulatorSettings settings;
+        settings.mode = device::SensorMode::Streaming;
+        settings.rateHz = 20000.0;
+        Bench bench(settings);
+        device::SerialSensorLink link(bench.sensorSettings(device::SensorMode::Streaming));
+        QVERIFY(link.open());
+        QVERIFY(link.read());
+        for (int round = 0; round < 3; ++round) {
+            const auto before = bench.emulator->stats().sensorUnits;
+            // 10000 frames are 180 kB unread: more than the pseudo-terminal holds (the card's later
+            // frames are lost), and many reads' worth. Waited for without processing events, as
+            // the worker and `run` do: QSerialPort would otherwise read the port in the background.
+            QDeadlineTimer pause(30000);
+            while (bench.emulator->stats().sensorUnits <= before + 10000 && !pause.hasExpired())
+                std::this_thread::yield();
+            QVERIFY(!pause.hasExpired());
+            const auto sent = bench.emulator->stats().sensorUnits;
+            auto sample = link.read();
+            QVERIFY2(sample, sample ? "" : qPrintable(sample.error().toString()));
+            // Frame numbers are 16-bit on the wire: compare modulo 65536. A pseudo-terminal passes
+            // bytes on from a kernel work queue, so a frame or two written just before read() may
+            // still be on its way when the port is drained: 20 frames (1 ms) of grace. The stale
+            // readings this is about were hundreds to thousands of frames old.
+            const auto ahead = static_cast<std::int16_t>(
+                static_cast<std::uint16_t>(sample->sequence - static_cast<std::uint32_t>(sent)));
+            QVERIFY2(ahead > -20,
+                     qPrintable(QStringLiteral("round %1: frame %2 read after frame %3 was sent")
+                                    .arg(round)
+                                    .arg(sample->sequence % 65536)
+                                    .arg(sent % 65536)));
+        }
+    }
+
+    void emulatorLoadsTheNextPartEachCycle()
+    {
+        // Opening the gripper releases the assembled part; closing it again takes the next shaft:
+        // the cell then holds the next assembly's parts, as `learn` loads part i for assembly i.
+        std::atomic<int> loaded = 0;
+        Bench bench({}, [&](sim::SimulatedCell &cell) {
+            ++loaded;
+            cell.loadPart(cell.partErrors().index + 1);
+        });
+        device::SerialRobotLink link(bench.robotSettings());
+        QVERIFY(link.open());
+        QVERIFY(link.setGripperClosed(true)); // closed already: no cycle
+        QCOMPARE(loaded.load(), 0);
+        QVERIFY(link.setGripperClosed(false));
+        QCOMPARE(loaded.load(), 0);
+        QVERIFY(link.setGripperClosed(true));
+        QCOMPARE(loaded.load(), 1);
+        QCOMPARE(bench.cell->partErrors().index, std::uint64_t(1));
+        QVERIFY(link.setGripperClosed(true)); // no release in between
+        QCOMPARE(loaded.load(), 1);
+    }
+
     void linkOnWorkerThread()
     {
         // The worker creates the ports on its own thread: open, use and close all happen there.
@@ -311,6 +390,30 @@ private Q_SLOTS:
         QVERIFY(after.error().toString().contains(robotPath));
     }
 
+    void emulateSummarisesAFaultStorm()
+    {
+        // A fault on every frame is 2000 log lines a second: a few are printed, the rest counted.
+        QTemporaryDir dir;
+        QProcess emulate;
+        emulate.start(QStringLiteral(SPLINECELL_CLI_PATH),
+                      {QStringLiteral("emulate"), QStringLiteral("--mode"), QStringLiteral("stream"),
+                       QStringLiteral("--rate"), QStringLiteral("2000"), QStringLiteral("--fault"),
+                       QStringLiteral("corrupt:sensor:every=1"), QStringLiteral("--robot-link"),
+                       dir.filePath(QStringLiteral("storm-robot")), QStringLiteral("--sensor-link"),
+                       dir.filePath(QStringLiteral("storm-sensor")), QStringLiteral("--duration-s"),
+                       QStringLiteral("1")});
+        emulate.closeWriteChannel();
+        QVERIFY(emulate.waitForFinished(30000));
+        QCOMPARE(emulate.exitCode(), 0);
+        const QString err = QString::fromLocal8Bit(emulate.readAllStandardError());
+        const auto faultLines = err.count(QStringLiteral("sensor: fault corrupt"));
+        QVERIFY2(faultLines >= 1 && faultLines <= 30, qPrintable(err.left(2000)));
+        QVERIFY2(err.contains(QStringLiteral("more lines like these not shown")), qPrintable(err.left(2000)));
+        // The statistics still count every fault.
+        const auto fired = QRegularExpression(QStringLiteral("faults fired (\\d+)")).match(err);
+        QVERIFY2(fired.hasMatch() && fired.captured(1).toInt() > faultLines, qPrintable(err.right(600)));
+    }
+
     void emulatorRefusesBadSettings_data()
     {
         QTest::addColumn<double>("rate");
@@ -324,6 +427,9 @@ private Q_SLOTS:
         QTest::newRow("same paths") << 1000.0 << 0 << "/tmp/x"
                                     << "/tmp/x"
                                     << "sensor-link";
+        QTest::newRow("same file, two spellings") << 1000.0 << 0 << "/tmp/x"
+                                                  << "/tmp/./y/../x"
+                                                  << "sensor-link";
         QTest::newRow("missing folder") << 1000.0 << 0 << "/nonexistent-dir/r" << QString() << "";
     }
     void emulatorRefusesBadSettings()
@@ -375,6 +481,10 @@ private Q_SLOTS:
         QTest::newRow("fault") << QStringList {"--fault", "drop:robot:at=x"} << "field 'at'";
         QTest::newRow("link folder") << QStringList {"--robot-link", "/nonexistent-dir/robot"}
                                      << "does not exist";
+        QTest::newRow("one link, two spellings")
+            << QStringList {"--robot-link", "splinecell-x", "--sensor-link", "./splinecell-x"}
+            << "need different paths";
+        QTest::newRow("seed") << QStringList {"--seed", "-3"} << "--seed must be";
     }
     void emulateCommandRefusals()
     {
