@@ -306,6 +306,8 @@ Expected<void> LearningCurvesPanel::refresh()
         redraw();
         return {};
     }
+    // Synchronous on the GUI connection: the read is linear in the history and short (measured
+    // ~15 ms for 2,000 stored assemblies, ~65 ms for 10,000), not worth a worker and a wait state.
     auto runs = LearningCurveHistory::load(*m_context.database, m_excludeFirst);
     if (!runs) {
         setStatus(tr("Cannot read the assembly history: %1").arg(runs.error().toString()), true);
