@@ -1,6 +1,7 @@
 #include "ui/ConnectionPanel.h"
 
 #include "core/device/DaqProtocol.h"
+#include "core/device/PortEnumerator.h"
 #include "core/session/CellSession.h"
 
 #include <QComboBox>
@@ -12,7 +13,6 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QSerialPortInfo>
 #include <QSpinBox>
 #include <QTime>
 #include <QVBoxLayout>
@@ -298,8 +298,8 @@ void ConnectionPanel::connectCell()
 void ConnectionPanel::rescanPorts()
 {
     QStringList ports;
-    for (const QSerialPortInfo &info : QSerialPortInfo::availablePorts())
-        ports << info.systemLocation();
+    for (const core::device::AvailablePort &port : core::device::PortEnumerator::availablePorts())
+        ports << port.path;
     for (const QString &typed : m_typedPaths) {
         if (!ports.contains(typed))
             ports << typed;

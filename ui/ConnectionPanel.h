@@ -19,7 +19,7 @@ namespace sc::ui {
 
 /**
  * @brief Which cell the worker drives and how it is reached (issue 6): the simulated cell or
- * the two serial ports (robot controller, sensor DAQ) from the system's list (QSerialPortInfo)
+ * the two serial ports (robot controller, sensor DAQ) from the system's list (core::device::PortEnumerator)
  * or a typed path (pseudo-terminals of `splinecell-cli emulate`), with baud, parity, stop bits
  * and the sensor's mode; connect and disconnect; the link state; and jog controls.
  *
