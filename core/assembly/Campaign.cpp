@@ -5,6 +5,7 @@
 #include "core/assembly/ForceReader.h"
 #include "core/assembly/LearnedStrategy.h"
 #include "core/assembly/OracleMoves.h"
+#include "core/device/CancelToken.h"
 #include "core/learning/ExampleSequence.h"
 #include "core/learning/ExperienceBase.h"
 #include "core/learning/GradingIndices.h"
@@ -23,7 +24,8 @@ namespace sc::core::assembly {
 using calibration::makeError;
 
 calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &options,
-                                                      storage::Database *database, const Progress &progress)
+                                                      storage::Database *database, const Progress &progress,
+                                                      const device::CancelToken *cancel)
 {
     if (options.assemblies < 1)
         return makeError(QStringLiteral("must be at least 1"), {}, 0, QStringLiteral("assemblies"));
@@ -84,6 +86,10 @@ calibration::Expected<Campaign::Report> Campaign::run(const CampaignOptions &opt
     Report report;
     report.assemblies.reserve(static_cast<std::size_t>(options.assemblies));
     for (int i = 0; i < options.assemblies; ++i) {
+        // Between assemblies: the controller has no stop of its own, and one simulated assembly
+        // (and its one transaction) is short.
+        if (cancel && cancel->isCancelled())
+            return makeError(QString::fromLatin1(kCancelledMessage));
         cell->loadPart(static_cast<std::uint64_t>(i));
         if (cell->dislocated())
             cell->resetPcd(); // the operator re-seats the springs before the next part

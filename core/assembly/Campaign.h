@@ -8,6 +8,10 @@
 #include <functional>
 #include <vector>
 
+namespace sc::core::device {
+class CancelToken;
+}
+
 namespace sc::core::storage {
 class Database;
 }
@@ -32,9 +36,15 @@ public:
     using Progress = std::function<void(const AssemblyResult &)>;
 
     /// @brief Runs @p options; @p database may be null. Fails (naming the field) on a bad
-    /// profile or cell configuration, or when the database refuses a write.
+    /// profile or cell configuration, or when the database refuses a write. @p cancel (may be
+    /// null) is looked at before each assembly: once set, the run stops and fails with
+    /// kCancelledMessage; the assemblies it stored before stay stored.
     static calibration::Expected<Report> run(const CampaignOptions &options, storage::Database *database,
-                                             const Progress &progress = {});
+                                             const Progress &progress = {},
+                                             const device::CancelToken *cancel = nullptr);
+
+    /// The message of the error a cancelled run fails with.
+    static constexpr const char *kCancelledMessage = "cancelled";
 };
 
 } // namespace sc::core::assembly

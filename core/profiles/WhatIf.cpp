@@ -16,7 +16,7 @@ QJsonValue optional(const std::optional<double> &v)
 }
 
 Expected<WhatIfCurve> curve(const learning::TuningProfile &profile, int assemblies, std::uint64_t seed,
-                            const std::function<void()> &step)
+                            const std::function<void()> &step, const device::CancelToken *cancel)
 {
     assembly::CampaignOptions options;
     options.assemblies = assemblies;
@@ -24,10 +24,13 @@ Expected<WhatIfCurve> curve(const learning::TuningProfile &profile, int assembli
     options.strategy = QStringLiteral("learned");
     // No database: the experience base starts empty and lives in memory only.
     options.profile = profile;
-    auto report = assembly::Campaign::run(options, nullptr, [&](const assembly::AssemblyResult &) {
-        if (step)
-            step();
-    });
+    auto report = assembly::Campaign::run(
+        options, nullptr,
+        [&](const assembly::AssemblyResult &) {
+            if (step)
+                step();
+        },
+        cancel);
     if (!report)
         return report.error();
     WhatIfCurve c;
@@ -77,7 +80,7 @@ QJsonObject WhatIfResult::toJson() const
 
 Expected<WhatIfResult> WhatIf::run(const learning::TuningProfile &candidate,
                                    const learning::TuningProfile &active, int assemblies, std::uint64_t seed,
-                                   const Progress &progress)
+                                   const Progress &progress, const device::CancelToken *cancel)
 {
     int done = 0;
     const int total = 2 * assemblies;
@@ -89,10 +92,10 @@ Expected<WhatIfResult> WhatIf::run(const learning::TuningProfile &candidate,
     WhatIfResult out;
     out.assemblies = assemblies;
     out.seed = seed;
-    auto c = curve(candidate, assemblies, seed, step);
+    auto c = curve(candidate, assemblies, seed, step, cancel);
     if (!c)
         return c.error();
-    auto a = curve(active, assemblies, seed, step);
+    auto a = curve(active, assemblies, seed, step, cancel);
     if (!a)
         return a.error();
     out.candidate = std::move(c).value();

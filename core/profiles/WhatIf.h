@@ -11,6 +11,10 @@
 #include <functional>
 #include <vector>
 
+namespace sc::core::device {
+class CancelToken;
+}
+
 namespace sc::core::profiles {
 
 /// @brief One profile's learning curve in a what-if comparison.
@@ -40,7 +44,7 @@ struct WhatIfResult
  * @brief What-if learning (issue 7): N simulated assemblies with a candidate profile and with
  * the active one, each from an empty experience base, on the same seeded parts
  * (assembly::Campaign with no database: nothing is stored), compared as learning curves.
- * Synchronous: call it on a worker thread from a GUI.
+ * Synchronous: call it on a worker thread from a GUI, with a cancel token the GUI can set.
  */
 class WhatIf
 {
@@ -48,9 +52,12 @@ public:
     /// Called after each assembly: (assemblies done, of how many in all), both runs counted.
     using Progress = std::function<void(int done, int total)>;
 
+    /// @brief Runs both curves. @p cancel (may be null) is looked at before each assembly:
+    /// once set, the run fails with assembly::Campaign::kCancelledMessage.
     static calibration::Expected<WhatIfResult> run(const learning::TuningProfile &candidate,
                                                    const learning::TuningProfile &active, int assemblies,
-                                                   std::uint64_t seed, const Progress &progress = {});
+                                                   std::uint64_t seed, const Progress &progress = {},
+                                                   const device::CancelToken *cancel = nullptr);
 };
 
 } // namespace sc::core::profiles

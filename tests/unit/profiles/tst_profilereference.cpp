@@ -1,4 +1,6 @@
 #include "core/access/Session.h"
+#include "core/assembly/Campaign.h"
+#include "core/device/CancelToken.h"
 #include "core/learning/TuningProfile.h"
 #include "core/learning/TuningProfileJson.h"
 #include "core/profiles/ProfileReference.h"
@@ -124,6 +126,25 @@ private Q_SLOTS:
         auto bad = WhatIf::run(candidate, TuningProfile {}, 3, 5);
         QVERIFY(!bad);
         QCOMPARE(bad.error().field, QStringLiteral("increments.xy_mm"));
+    }
+
+    void whatIfStopsWhenCancelled()
+    {
+        // Cancelled from the progress callback after the second assembly: no third one starts.
+        sc::core::device::CancelToken cancel;
+        int calls = 0;
+        auto stopped = WhatIf::run(
+            TuningProfile {}, TuningProfile {}, 3, 5,
+            [&](int done, int) {
+                ++calls;
+                if (done == 2)
+                    cancel.cancel();
+            },
+            &cancel);
+        QVERIFY(!stopped);
+        QCOMPARE(stopped.error().message,
+                 QString::fromLatin1(sc::core::assembly::Campaign::kCancelledMessage));
+        QCOMPARE(calls, 2);
     }
 };
 
