@@ -297,8 +297,9 @@ void TestElementCalibrationPanel::pasteFromSpreadsheet()
     // Copy gives text that pastes back to the same points.
     const QString copied = panel.pointsModel()->toText();
     QVERIFY(panel.pastePoints(copied).hasValue());
-    QCOMPARE(panel.calibrationSet().find(1)->volts,
-             (std::vector<double> {0.105, 0.207, 0.311, 0.412, 0.515}));
+    const auto *pasted = panel.calibrationSet().find(1);
+    QVERIFY(pasted);
+    QCOMPARE(pasted->volts, (std::vector<double> {0.105, 0.207, 0.311, 0.412, 0.515}));
 }
 
 void TestElementCalibrationPanel::badPasteKeepsPoints()
