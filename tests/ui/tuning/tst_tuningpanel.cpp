@@ -76,7 +76,10 @@ private Q_SLOTS:
         auto recorded = ui::TuningSampleRecorder::record(*m_db, 6, 11);
         QVERIFY2(recorded, qPrintable(recorded ? QString() : recorded.error().toString()));
         m_recordedMoves = 0;
-        for (const auto &a : *core::profiles::RecordedAssemblies::load(*m_db))
+        // Held in a local: a range-for over *temporary would iterate a destroyed vector.
+        const auto assemblies = core::profiles::RecordedAssemblies::load(*m_db);
+        QVERIFY(assemblies);
+        for (const auto &a : *assemblies)
             m_recordedMoves += static_cast<int>(a.moves.size());
         QVERIFY(m_recordedMoves > 0);
         m_context = {};
