@@ -31,7 +31,6 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -95,6 +94,8 @@ ElementCalibrationPanel::ElementCalibrationPanel(const AppContext &context, QWid
         setFont(f);
     }
     m_model = new CalibrationPointsModel(this);
+    m_acceptJob = new BackgroundJob(this);
+    m_acceptJob->setObjectName(QStringLiteral("calibration-accept"));
     buildUi();
     connect(m_model, &CalibrationPointsModel::pointsEdited, this, &ElementCalibrationPanel::onPointsEdited);
     showElement();
@@ -109,12 +110,9 @@ ElementCalibrationPanel::ElementCalibrationPanel(const AppContext &context, QWid
 
 ElementCalibrationPanel::~ElementCalibrationPanel()
 {
-    // A store in progress finishes (it is one short transaction); its result is dropped.
-    if (m_acceptThread) {
-        m_acceptThread->disconnect(this);
-        m_acceptThread->wait();
-        delete m_acceptThread;
-    }
+    // A store in progress finishes (it is one short transaction); the wait for it is bounded
+    // (BackgroundJob::kStopWaitMs) and its result is dropped.
+    m_acceptJob->stop();
 }
 
 void ElementCalibrationPanel::setSession(const core::access::Session &session)
@@ -126,8 +124,8 @@ void ElementCalibrationPanel::setSession(const core::access::Session &session)
 
 void ElementCalibrationPanel::updateAcceptButton()
 {
-    m_accept->setEnabled(m_context.database != nullptr && m_acceptLock->allowed() && !m_acceptThread);
-    m_accept->setText(m_acceptThread ? tr("Storing…") : tr("Accept calibration"));
+    m_accept->setEnabled(m_context.database != nullptr && m_acceptLock->allowed() && !isAccepting());
+    m_accept->setText(isAccepting() ? tr("Storing…") : tr("Accept calibration"));
     if (!m_context.database)
         m_accept->setToolTip(tr("No database is open"));
     else if (!m_acceptLock->allowed())
@@ -713,7 +711,7 @@ Expected<void> ElementCalibrationPanel::acceptCalibration()
 {
     if (!m_context.database)
         return makeError(tr("no database is open"));
-    if (m_acceptThread)
+    if (isAccepting())
         return makeError(tr("a calibration is still being stored"));
     const QString serial = m_serial->text().trimmed();
     if (serial.isEmpty())
@@ -757,50 +755,36 @@ Expected<void> ElementCalibrationPanel::acceptCalibration()
     const std::optional<core::access::Session> session = m_session;
     const QString path
         = m_context.databasePath.isEmpty() ? m_context.database->path() : m_context.databasePath;
-    auto result = std::make_shared<std::optional<Expected<core::storage::StoredCalibrationInfo>>>();
-    m_acceptResult = result;
-    m_acceptThread = QThread::create([doc, session, path, result] {
-        core::storage::Database::Options options;
-        options.create = false;
-        auto db = core::storage::Database::open(path, options);
-        if (!db) {
-            result->emplace(db.error());
-            return;
-        }
-        core::access::Session by;
-        if (session) {
-            by = *session;
-        } else {
-            auto startup = core::access::AccountStore(**db).startupSession();
-            if (!startup) {
-                result->emplace(startup.error());
-                return;
+    using Stored = Expected<core::storage::StoredCalibrationInfo>;
+    m_acceptJob->start<Stored>(
+        // The token goes unread: an acceptance the technician asked for is stored even when the
+        // panel closes meanwhile (one short transaction, within the busy timeout).
+        [doc, session, path](const core::device::CancelToken &) -> Stored {
+            core::storage::Database::Options options;
+            options.create = false;
+            auto db = core::storage::Database::open(path, options);
+            if (!db)
+                return db.error();
+            core::access::Session by;
+            if (session) {
+                by = *session;
+            } else {
+                auto startup = core::access::AccountStore(**db).startupSession();
+                if (!startup)
+                    return startup.error();
+                by = startup.value();
             }
-            by = startup.value();
-        }
-        core::storage::CalibrationStore store(**db);
-        result->emplace(store.accept(doc, by));
-    });
-    m_acceptThread->setObjectName(QStringLiteral("calibration-accept"));
-    connect(m_acceptThread, &QThread::finished, this, &ElementCalibrationPanel::acceptFinished);
-    m_acceptThread->start();
+            core::storage::CalibrationStore store(**db);
+            return store.accept(doc, by);
+        },
+        [this](Stored stored) { acceptFinished(stored); });
     updateAcceptButton();
     return {};
 }
 
-void ElementCalibrationPanel::acceptFinished()
+void ElementCalibrationPanel::acceptFinished(const Expected<core::storage::StoredCalibrationInfo> &stored)
 {
-    m_acceptThread->wait();
-    delete m_acceptThread;
-    m_acceptThread = nullptr;
-    const auto result = std::move(m_acceptResult);
     updateAcceptButton();
-    if (!result || !result->has_value()) {
-        showError(tr("Not accepted: the store ended without a result"));
-        Q_EMIT calibrationAcceptFailed(tr("the store ended without a result"));
-        return;
-    }
-    const auto &stored = **result;
     if (!stored) {
         showError(tr("Not accepted: %1").arg(stored.error().toString()));
         Q_EMIT calibrationAcceptFailed(stored.error().toString());

@@ -6,6 +6,7 @@
 #include "core/access/Session.h"
 #include "core/storage/CalibrationStore.h"
 #include "ui/AppContext.h"
+#include "ui/BackgroundJob.h"
 #include "ui/Panel.h"
 
 #include <QStringList>
@@ -23,7 +24,6 @@ class QLineEdit;
 class QPushButton;
 class QTableView;
 class QTableWidget;
-class QThread;
 
 namespace sc::ui::plots {
 class PlotWidget;
@@ -87,7 +87,7 @@ public:
     /// otherwise the outcome comes as calibrationAccepted() or calibrationAcceptFailed().
     calibration::Expected<void> acceptCalibration();
     /// @brief True while a calibration is being stored.
-    bool isAccepting() const { return m_acceptThread != nullptr; }
+    bool isAccepting() const { return m_acceptJob->busy(); }
     /// @brief Writes both charts: `<basePath>-points.{png,svg}` and `<basePath>-residuals.{png,svg}`.
     calibration::Expected<QStringList> exportCharts(const QString &basePath);
 
@@ -120,7 +120,7 @@ private:
     void chooseCsvFiles();
     void chooseExportPath();
     void confirmAndAccept();
-    void acceptFinished();
+    void acceptFinished(const calibration::Expected<core::storage::StoredCalibrationInfo> &stored);
     void updateAcceptButton();
     void pasteFromClipboard();
     void copyToClipboard();
@@ -154,10 +154,7 @@ private:
     QComboBox *m_geometrySelector = nullptr;
     QPushButton *m_accept = nullptr;
     LockedReasonLabel *m_acceptLock = nullptr;
-    QThread *m_acceptThread = nullptr; ///< the store in progress, or nullptr
-    /// What the worker thread hands back (read after it finished).
-    std::shared_ptr<std::optional<calibration::Expected<core::storage::StoredCalibrationInfo>>>
-        m_acceptResult;
+    BackgroundJob *m_acceptJob = nullptr; ///< the store, on a worker thread of its own
     std::map<QString, QLabel *> m_stats;
 };
 

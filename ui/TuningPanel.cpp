@@ -34,7 +34,6 @@
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 
 namespace sc::ui {
@@ -54,6 +53,11 @@ QString optional(const std::optional<double> &v)
     return v ? QString::number(*v, 'f', 3) : QStringLiteral("—");
 }
 
+calibration::Error cancelledError()
+{
+    return makeError(QString::fromLatin1(core::assembly::Campaign::kCancelledMessage));
+}
+
 /// A connection of the worker's own: the GUI thread's connection must not cross threads.
 Expected<std::unique_ptr<core::storage::Database>> openForWorker(const QString &path)
 {
@@ -69,6 +73,8 @@ TuningPanel::TuningPanel(const AppContext &context, QWidget *parent)
     , m_context(context)
 {
     setObjectName(panelId());
+    m_job = new BackgroundJob(this);
+    m_job->setObjectName(QStringLiteral("tuning-job"));
     QFont f = font();
     if (f.pointSizeF() < kMinFontPoints) {
         f.setPointSizeF(kMinFontPoints);
@@ -90,11 +96,13 @@ TuningPanel::TuningPanel(const AppContext &context, QWidget *parent)
 
 TuningPanel::~TuningPanel()
 {
-    // A worker must not outlive the panel it reports to.
-    for (QThread *t : std::as_const(m_threads)) {
-        t->wait();
-        delete t;
-    }
+    // Cancels a replay, proposal or what-if and waits for it with a bound; its result is dropped.
+    m_job->stop();
+}
+
+bool TuningPanel::busy() const
+{
+    return m_job->busy();
 }
 
 QIcon TuningPanel::icon() const
@@ -493,22 +501,21 @@ void TuningPanel::showDiff()
     m_results->setCurrentIndex(3);
 }
 
-void TuningPanel::runInBackground(std::function<void()> work, std::function<void()> done)
+template<typename Result>
+void TuningPanel::runInBackground(std::function<Result(const core::device::CancelToken &)> work,
+                                  std::function<void(const Result &)> done)
 {
-    QThread *thread = QThread::create(std::move(work));
-    m_threads << thread;
-    connect(thread, &QThread::finished, this, [this, thread, done = std::move(done)] {
-        m_threads.removeOne(thread);
-        thread->deleteLater();
-        done();
+    const bool started = m_job->start<Result>(std::move(work), [this, done = std::move(done)](Result result) {
+        done(result);
         m_replayButton->setEnabled(m_context.database != nullptr);
         m_proposeButton->setEnabled(m_context.database != nullptr);
         m_whatIfButton->setEnabled(true);
     });
+    if (!started)
+        return;
     m_replayButton->setEnabled(false);
     m_proposeButton->setEnabled(false);
     m_whatIfButton->setEnabled(false);
-    thread->start();
 }
 
 void TuningPanel::startReplay()
@@ -518,30 +525,30 @@ void TuningPanel::startReplay()
     const QString path = m_context.database->path();
     const TuningProfile candidate = m_form->profile();
     const TuningProfile active = m_active.profile;
-    auto result = std::make_shared<std::optional<Expected<ReplayPair>>>();
     m_replaySummary->setText(tr("Replaying the recorded assemblies…"));
-    runInBackground(
-        [path, candidate, active, result] {
+    runInBackground<Expected<ReplayPair>>(
+        [path, candidate, active](const core::device::CancelToken &cancel) -> Expected<ReplayPair> {
             auto db = openForWorker(path);
-            if (!db) {
-                result->emplace(db.error());
-                return;
-            }
+            if (!db)
+                return db.error();
             auto assemblies = profiles::RecordedAssemblies::load(**db);
-            if (!assemblies) {
-                result->emplace(assemblies.error());
-                return;
-            }
-            result->emplace(ReplayPair {profiles::Replay::run(*assemblies, candidate),
-                                        profiles::Replay::run(*assemblies, active)});
+            if (!assemblies)
+                return assemblies.error();
+            // Between the steps: each is one pass over the recording, with no stop of its own.
+            if (cancel.isCancelled())
+                return cancelledError();
+            ReplayResult c = profiles::Replay::run(*assemblies, candidate);
+            if (cancel.isCancelled())
+                return cancelledError();
+            return ReplayPair {std::move(c), profiles::Replay::run(*assemblies, active)};
         },
-        [this, result] {
-            if (!*result || !**result) {
-                showError(*result ? (**result).error().toString() : tr("replay did not run"));
+        [this](const Expected<ReplayPair> &result) {
+            if (!result) {
+                showError(result.error().toString());
                 Q_EMIT replayFinished(false);
                 return;
             }
-            applyReplay((**result).value());
+            applyReplay(*result);
             Q_EMIT replayFinished(true);
         });
 }
@@ -608,41 +615,34 @@ void TuningPanel::startProposal()
     const TuningProfile base = m_form->profile();
     profiles::EdgeProposer::Options options;
     options.k = m_proposeK->value();
-    auto result = std::make_shared<std::optional<Expected<profiles::EdgeProposal>>>();
     m_reasoning->setPlainText(tr("Proposing edges from the recorded readings…"));
-    runInBackground(
-        [path, base, options, result] {
+    using Proposal = Expected<profiles::EdgeProposal>;
+    runInBackground<Proposal>(
+        [path, base, options](const core::device::CancelToken &cancel) -> Proposal {
             auto db = openForWorker(path);
-            if (!db) {
-                result->emplace(db.error());
-                return;
-            }
+            if (!db)
+                return db.error();
             auto recorded = profiles::Replay::run(**db, base);
-            if (!recorded) {
-                result->emplace(recorded.error());
-                return;
-            }
-            if (recorded->moves == 0) {
-                result->emplace(
-                    makeError(QStringLiteral("has no recorded moves to propose edges from"), path));
-                return;
-            }
+            if (!recorded)
+                return recorded.error();
+            if (cancel.isCancelled())
+                return cancelledError();
+            if (recorded->moves == 0)
+                return makeError(QStringLiteral("has no recorded moves to propose edges from"), path);
             auto sigma = profiles::NoiseFloor::thesisSensor();
-            if (!sigma) {
-                result->emplace(sigma.error());
-                return;
-            }
-            result->emplace(profiles::EdgeProposer::propose(recorded->readings, *sigma, base, options));
+            if (!sigma)
+                return sigma.error();
+            return profiles::EdgeProposer::propose(recorded->readings, *sigma, base, options);
         },
-        [this, result] {
-            if (!*result || !**result) {
-                const QString why = *result ? (**result).error().toString() : tr("the proposal did not run");
+        [this](const Proposal &result) {
+            if (!result) {
+                const QString why = result.error().toString();
                 m_reasoning->setPlainText(why);
                 showError(why);
                 Q_EMIT proposalFinished(false);
                 return;
             }
-            applyProposal((**result).value());
+            applyProposal(*result);
             Q_EMIT proposalFinished(true);
         });
 }
@@ -678,22 +678,22 @@ void TuningPanel::startWhatIf()
     const TuningProfile active = m_active.profile;
     const int n = m_whatIfAssemblies->value();
     const auto seed = static_cast<std::uint64_t>(m_whatIfSeed->value());
-    auto result = std::make_shared<std::optional<Expected<profiles::WhatIfResult>>>();
     m_whatIfSummary->setText(tr("Simulating %1 assemblies with each profile…").arg(n));
     m_results->setCurrentIndex(4);
-    runInBackground([candidate, active, n, seed,
-                     result] { result->emplace(profiles::WhatIf::run(candidate, active, n, seed)); },
-                    [this, result] {
-                        if (!*result || !**result) {
-                            const QString why
-                                = *result ? (**result).error().toString() : tr("what-if did not run");
-                            m_whatIfSummary->setText(why);
-                            Q_EMIT whatIfFinished(false);
-                            return;
-                        }
-                        applyWhatIf((**result).value());
-                        Q_EMIT whatIfFinished(true);
-                    });
+    using Outcome = Expected<profiles::WhatIfResult>;
+    runInBackground<Outcome>(
+        [candidate, active, n, seed](const core::device::CancelToken &cancel) {
+            return profiles::WhatIf::run(candidate, active, n, seed, {}, &cancel);
+        },
+        [this](const Outcome &result) {
+            if (!result) {
+                m_whatIfSummary->setText(result.error().toString());
+                Q_EMIT whatIfFinished(false);
+                return;
+            }
+            applyWhatIf(*result);
+            Q_EMIT whatIfFinished(true);
+        });
 }
 
 void TuningPanel::applyWhatIf(const profiles::WhatIfResult &result)

@@ -8,9 +8,8 @@
 #include "core/profiles/ReplayResult.h"
 #include "core/profiles/WhatIf.h"
 #include "ui/AppContext.h"
+#include "ui/BackgroundJob.h"
 #include "ui/Panel.h"
-
-#include <QList>
 
 #include <functional>
 #include <memory>
@@ -25,7 +24,6 @@ class QComboBox;
 class QDoubleSpinBox;
 class QTableWidget;
 class QTabWidget;
-class QThread;
 
 namespace sc::ui::plots {
 class PlotWidget;
@@ -89,7 +87,7 @@ public:
     void startWhatIf();
     const std::optional<core::profiles::WhatIfResult> &lastWhatIf() const { return m_whatIf; }
     /// @brief True while a worker runs.
-    bool busy() const { return !m_threads.isEmpty(); }
+    bool busy() const;
     const std::optional<core::profiles::ReplayResult> &lastReplay() const { return m_replay; }
 
 Q_SIGNALS:
@@ -119,14 +117,17 @@ private:
     void chooseFileToLoad();
     void chooseFileToSave();
     void selectStored(int index);
-    void runInBackground(std::function<void()> work, std::function<void()> done);
+    /// Runs @p work on m_job with the worker buttons off; @p done gets its result on the GUI thread.
+    template<typename Result>
+    void runInBackground(std::function<Result(const core::device::CancelToken &)> work,
+                         std::function<void(const Result &)> done);
 
     AppContext m_context;
     core::access::Session m_session;
     core::profiles::StoredProfile m_active;
     std::optional<core::profiles::ReplayResult> m_replay;
     std::optional<core::profiles::WhatIfResult> m_whatIf;
-    QList<QThread *> m_threads;
+    BackgroundJob *m_job = nullptr; ///< replay, proposal and what-if, one at a time
     bool m_shownOnce = false;
 
     TuningProfileForm *m_form = nullptr;

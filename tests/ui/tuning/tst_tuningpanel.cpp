@@ -3,6 +3,7 @@
 #include "core/profiles/RecordedAssemblies.h"
 #include "core/storage/Database.h"
 #include "ui/AppContext.h"
+#include "ui/BackgroundJob.h"
 #include "ui/TuningHistograms.h"
 #include "ui/TuningPanel.h"
 #include "ui/TuningProfileForm.h"
@@ -235,6 +236,30 @@ private Q_SLOTS:
         QVERIFY(child<QLabel>(panel.get(), QStringLiteral("whatIfSummary"))
                     ->text()
                     .contains(QStringLiteral("seed 1")));
+    }
+
+    void destroyedWhileWhatIfRuns()
+    {
+        auto panel = makePanel();
+        auto *job = child<ui::BackgroundJob>(panel.get(), QStringLiteral("tuning-job"));
+        QVERIFY(job);
+        QSignalSpy done(panel.get(), &TuningPanel::whatIfFinished);
+        // The most the panel offers, 2 × 1000 simulated assemblies: the panel is gone long before.
+        child<QSpinBox>(panel.get(), QStringLiteral("whatIfAssemblies"))->setValue(1000);
+        child<QPushButton>(panel.get(), QStringLiteral("whatIfButton"))->click();
+        QVERIFY(panel->busy());
+        const std::shared_ptr<const ui::BackgroundJob::Run> run = job->current();
+        QVERIFY(run);
+        QVERIFY(!run->cancel.isCancelled());
+        QTRY_VERIFY_WITH_TIMEOUT(run->started.load(), 60000); // the worker is simulating
+        panel.reset();
+        // The destructor cancelled and waited (bounded) for the what-if, which ended after the
+        // cancel: it saw the token between two assemblies and stopped.
+        QVERIFY(run->cancel.isCancelled());
+        QVERIFY(run->ended.load());
+        QVERIFY(run->cancelledWhenEnded.load());
+        QCoreApplication::processEvents();
+        QCOMPARE(done.count(), 0); // no result reached the destroyed panel
     }
 
     void screenshotRecordsWhenEmpty()
