@@ -135,7 +135,7 @@ private Q_SLOTS:
     void coreStillRefusesTheOperator()
     {
         // The button is locked, but a call that gets past it is refused in core.
-        auto *panel = m_window->findChild<ElementCalibrationPanel *>();
+        auto *panel = m_window->findChild<ElementCalibrationPanel *>(QStringLiteral("element-calibration"));
         QVERIFY(panel);
         QVERIFY(panel->loadShippedTables(2).hasValue());
         find<QLineEdit>("sensorSerialEdit")->setText(QStringLiteral("WS-LOCKED"));
@@ -161,7 +161,8 @@ private Q_SLOTS:
         QVERIFY(!find<QPushButton>("accountAdd")->isEnabled());
 
         // Now the same acceptance goes through.
-        auto *panel = m_window->findChild<ElementCalibrationPanel *>();
+        auto *panel = m_window->findChild<ElementCalibrationPanel *>(QStringLiteral("element-calibration"));
+        QVERIFY(panel);
         QSignalSpy accepted(panel, &ElementCalibrationPanel::calibrationAccepted);
         QVERIFY(panel->acceptCalibration().hasValue());
         QTRY_COMPARE_WITH_TIMEOUT(accepted.count(), 1, kWaitMs);
