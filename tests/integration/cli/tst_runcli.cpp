@@ -20,6 +20,9 @@ namespace {
 
 using Run = sc::tests::ProgramRun;
 
+/// How long the emulator may take to start serving.
+constexpr int kServingTimeoutMs = 30000;
+
 /// The emulator, serving both protocols on pseudo-terminals in @p dir until destroyed.
 class Emulator
 {
@@ -44,14 +47,12 @@ public:
             m_process.waitForFinished();
         }
     }
+    /// Whether the emulator said it serves (and made its links): a poll for QTRY_*, which runs
+    /// the event loop that reads the process output in between.
     bool serving()
     {
-        QByteArray seen;
-        for (int i = 0; i < 200 && !seen.contains("serving"); ++i) {
-            m_process.waitForReadyRead(50);
-            seen += m_process.readAll();
-        }
-        return seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
+        m_seen += m_process.readAll();
+        return m_seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
     }
     QString robot() const { return m_robot; }
     QString sensor() const { return m_sensor; }
@@ -60,6 +61,7 @@ private:
     QString m_robot;
     QString m_sensor;
     QProcess m_process;
+    QByteArray m_seen; ///< its output so far
 };
 
 Run cli(const QStringList &args)
@@ -101,7 +103,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         Emulator emulator(dir.path(), {});
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("run.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
@@ -143,7 +145,7 @@ private Q_SLOTS:
         QFETCH(bool, robotAnswers);
         QTemporaryDir dir;
         Emulator emulator(dir.path(), fault);
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("fault.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
