@@ -90,17 +90,20 @@ private Q_SLOTS:
         QVERIFY(link.description().contains(bench.emulator->robotPort()));
         auto opened = link.open();
         QVERIFY2(opened, opened ? "" : qPrintable(opened.error().toString()));
+        QCOMPARE(link.elapsedSeconds(), 0.0); // the cycle-time clock counts moves only: none yet
 
         const cell::Pose home = bench.cell->reportedPose();
         auto where = link.where();
         QVERIFY2(where, where ? "" : qPrintable(where.error().toString()));
         QVERIFY(near(*where, home));
+        QCOMPARE(link.elapsedSeconds(), 0.0); // a query is no move
 
         const cell::Pose target {0.401, 0.190, 0.090, qDegreesToRadians(5.0)};
         auto reached = link.moveTo(target);
         QVERIFY2(reached, reached ? "" : qPrintable(reached.error().toString()));
         QVERIFY(near(*reached, target));
         QVERIFY(near(bench.cell->reportedPose(), target));
+        const double afterMove = link.elapsedSeconds();
 
         QVERIFY(link.setGripperClosed(false));
         QVERIFY(!bench.cell->gripperClosed());
@@ -110,7 +113,11 @@ private Q_SLOTS:
         auto homed = link.home();
         QVERIFY2(homed, homed ? "" : qPrintable(homed.error().toString()));
         QVERIFY(near(*homed, bench.cell->config().robot.homePose, 1e-4));
-        QVERIFY(link.elapsedSeconds() > 0.0);
+        // Each move adds its own duration: the clock never runs back, and a query leaves it alone.
+        const double afterHome = link.elapsedSeconds();
+        QVERIFY(afterHome >= afterMove);
+        QVERIFY(link.where());
+        QCOMPARE(link.elapsedSeconds(), afterHome);
         QCOMPARE(link.lastFailure(), device::LinkFailure::None);
         link.close();
         QVERIFY(!link.isOpen());
