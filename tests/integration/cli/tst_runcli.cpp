@@ -20,6 +20,9 @@ namespace {
 
 using Run = sc::tests::ProgramRun;
 
+/// How long the emulator may take to start serving.
+constexpr int kServingTimeoutMs = 30000;
+
 /// The emulator, serving both protocols on pseudo-terminals in @p dir until destroyed.
 class Emulator
 {
@@ -44,12 +47,11 @@ public:
             m_process.waitForFinished();
         }
     }
+    /// Whether the emulator said it serves (and made its links): a poll for QTRY_*, which runs
+    /// the event loop that reads the process output in between.
     bool serving()
     {
-        for (int i = 0; i < 200 && !m_seen.contains("serving"); ++i) {
-            m_process.waitForReadyRead(50);
-            m_seen += m_process.readAll();
-        }
+        m_seen += m_process.readAll();
         return m_seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
     }
     /// Everything the emulator printed so far (its fault log names the command each fault hit).
@@ -66,7 +68,7 @@ private:
     QString m_robot;
     QString m_sensor;
     QProcess m_process;
-    QByteArray m_seen;
+    QByteArray m_seen; ///< its output so far
 };
 
 Run cli(const QStringList &args)
@@ -108,7 +110,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         Emulator emulator(dir.path(), {});
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("run.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
@@ -150,7 +152,7 @@ private Q_SLOTS:
         QFETCH(bool, robotAnswers);
         QTemporaryDir dir;
         Emulator emulator(dir.path(), fault);
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("fault.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
@@ -206,7 +208,7 @@ private Q_SLOTS:
         // than starting parts with no shaft in the gripper.
         QTemporaryDir dir;
         Emulator emulator(dir.path(), QStringLiteral("stall:robot:at=326,ms=2500"));
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("gripper.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
@@ -227,7 +229,7 @@ private Q_SLOTS:
         // there, instead of recording one such assembly after another.
         QTemporaryDir dir;
         Emulator emulator(dir.path(), QStringLiteral("drop:robot:at=326"));
-        QVERIFY(emulator.serving());
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
         const QString db = dir.filePath(QStringLiteral("dropped.db"));
         const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
                            QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),

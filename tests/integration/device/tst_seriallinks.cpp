@@ -97,17 +97,23 @@ private Q_SLOTS:
         QVERIFY(link.description().contains(bench.emulator->robotPort()));
         auto opened = link.open();
         QVERIFY2(opened, opened ? "" : qPrintable(opened.error().toString()));
+        // The cycle-time clock is the link's wall clock since open (robotClockIsWallTime): it
+        // starts at zero and never runs back.
+        const double openedAt = link.elapsedSeconds();
+        QVERIFY(openedAt >= 0.0);
 
         const cell::Pose home = bench.cell->reportedPose();
         auto where = link.where();
         QVERIFY2(where, where ? "" : qPrintable(where.error().toString()));
         QVERIFY(near(*where, home));
+        QVERIFY(link.elapsedSeconds() >= openedAt);
 
         const cell::Pose target {0.401, 0.190, 0.090, qDegreesToRadians(5.0)};
         auto reached = link.moveTo(target);
         QVERIFY2(reached, reached ? "" : qPrintable(reached.error().toString()));
         QVERIFY(near(*reached, target));
         QVERIFY(near(bench.cell->reportedPose(), target));
+        const double afterMove = link.elapsedSeconds();
 
         QVERIFY(link.setGripperClosed(false));
         QVERIFY(!bench.cell->gripperClosed());
@@ -117,7 +123,10 @@ private Q_SLOTS:
         auto homed = link.home();
         QVERIFY2(homed, homed ? "" : qPrintable(homed.error().toString()));
         QVERIFY(near(*homed, bench.cell->config().robot.homePose, 1e-4));
-        QVERIFY(link.elapsedSeconds() > 0.0);
+        const double afterHome = link.elapsedSeconds();
+        QVERIFY(afterHome >= afterMove);
+        QVERIFY(link.where());
+        QVERIFY(link.elapsedSeconds() >= afterHome);
         QCOMPARE(link.lastFailure(), device::LinkFailure::None);
         link.close();
         QVERIFY(!link.isOpen());
