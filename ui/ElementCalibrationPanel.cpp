@@ -332,7 +332,7 @@ void ElementCalibrationPanel::buildUi()
     m_summary = new QTableWidget(0, 6, this);
     m_summary->setObjectName(QStringLiteral("elementSummaryTable"));
     m_summary->setHorizontalHeaderLabels({tr("Element"), tr("Slope\n(V/N)"), tr("R²"), tr("Max dev.\n(% FS)"),
-                                          tr("Outliers"), tr("Within\ntol.")});
+                                          tr("Outlier\nrows"), tr("Within\ntol.")});
     m_summary->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_summary->verticalHeader()->hide();
     m_summary->setEditTriggers(QAbstractItemView::NoEditTriggers);
