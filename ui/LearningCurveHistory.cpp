@@ -26,22 +26,7 @@ LearningCurveHistory::fromStored(const std::vector<core::storage::StoredRun> &st
         run.seed = s.seed;
         run.startedAt = s.startedAt;
         run.firstAssemblyId = s.firstAssemblyId;
-        run.points.reserve(s.points.size());
-        for (const auto &sp : s.points) {
-            LearningCurveRun::Point p;
-            p.index = sp.ordinal;
-            p.success = sp.success;
-            p.abortReason = sp.abortReason;
-            p.moves = sp.moves;
-            p.taskMoves = sp.taskMoves;
-            p.visitedStates = sp.visitedStates;
-            p.newStates = sp.newStates;
-            p.cycleTimeS = sp.cycleTimeS;
-            p.giS = sp.giS;
-            p.giL = sp.giL;
-            p.experienceStates = sp.experienceStates;
-            run.points.push_back(std::move(p));
-        }
+        run.points = s.points;
         runs.push_back(std::move(run));
     }
     return runs;

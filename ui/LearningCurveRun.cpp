@@ -6,7 +6,7 @@
 
 namespace sc::ui {
 
-LearningCurveRun::Point LearningCurveRun::Point::fromResult(const core::assembly::AssemblyResult &result)
+LearningCurveRun::Point LearningCurveRun::pointOf(const core::assembly::AssemblyResult &result)
 {
     Point p;
     p.index = result.index;

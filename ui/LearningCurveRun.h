@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/assembly/AssemblyResult.h"
+#include "core/storage/StoredRun.h"
 
 #include <QString>
 
@@ -18,23 +19,10 @@ struct LearningCurveRun
 {
     enum class Source { Database, Live, Csv };
 
-    /// @brief One assembly of the run: what the curves plot.
-    struct Point
-    {
-        int index = 0; ///< 0-based number of the assembly in its run
-        bool success = false;
-        QString abortReason;
-        int moves = 0;
-        int taskMoves = 0;
-        int visitedStates = 0;
-        int newStates = 0;
-        double cycleTimeS = 0.0;
-        std::optional<double> giS; ///< none for the first assemblies (§7.3.2)
-        std::optional<double> giL;
-        std::int64_t experienceStates = 0; ///< states in the experience base after the assembly
-
-        static Point fromResult(const core::assembly::AssemblyResult &result);
-    };
+    /// @brief One assembly of the run: what the curves plot (the stored assembly's values).
+    using Point = core::storage::StoredRun::Point;
+    /// @brief The point of a live assembly result.
+    static Point pointOf(const core::assembly::AssemblyResult &result);
 
     Source source = Source::Database;
     QString strategy; ///< "learned" or "fixed"

@@ -344,11 +344,11 @@ void LearningCurvesPanel::onAssemblyFinished(const core::assembly::AssemblyResul
         run.strategy = result.strategy;
         run.part = result.part;
         m_live = std::move(run);
-        m_live->points.push_back(LearningCurveRun::Point::fromResult(result));
+        m_live->points.push_back(LearningCurveRun::pointOf(result));
         rebuildSelectors();
         m_primary->setCurrentIndex(m_primary->findData(kLiveKey)); // follow the new batch
     } else {
-        m_live->points.push_back(LearningCurveRun::Point::fromResult(result));
+        m_live->points.push_back(LearningCurveRun::pointOf(result));
         if (const int i = m_primary->findData(kLiveKey); i >= 0) {
             m_primary->setItemText(i, m_live->label());
             m_compare->setItemText(m_compare->findData(kLiveKey), m_live->label());

@@ -17,7 +17,7 @@ struct StoredRun
     /// @brief One stored assembly of the run.
     struct Point
     {
-        int ordinal = 0; ///< 0-based number of the assembly in its run
+        int index = 0; ///< 0-based number of the assembly in its run
         bool success = false;
         QString abortReason;
         int moves = 0;

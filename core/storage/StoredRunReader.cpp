@@ -79,7 +79,7 @@ calibration::Expected<std::vector<StoredRun>> StoredRunReader::load(const Databa
         t.visitedStates = q.value(10).toInt();
         t.newStates = q.value(11).toInt();
         StoredRun::Point p;
-        p.ordinal = ordinal;
+        p.index = ordinal;
         p.success = q.value(5).toInt() != 0;
         p.abortReason = q.value(6).toString();
         p.moves = t.moves;
