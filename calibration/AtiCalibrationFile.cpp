@@ -183,6 +183,10 @@ Expected<AtiCalibration> AtiCalibrationFile::parse(const QByteArray &xml, const 
                                      name == QLatin1String("UserAxis"));
                 if (!mx)
                     return mx.error();
+                if (a.hasAttribute(QStringLiteral("max")) && !(*mx > 0.0)) // a rated range is a magnitude
+                    return makeError(QStringLiteral("<%1 Name=\"%2\"> max=\"%3\" must be greater than 0")
+                                         .arg(name, axisName, a.value(QStringLiteral("max")).toString()),
+                                     source, line, QStringLiteral("max"));
                 row.max = *mx;
                 if (a.hasAttribute(QStringLiteral("scale"))) {
                     auto sc = attrNumber(a, QStringLiteral("scale"), source, line, name, true);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 namespace sc::calibration {
 
@@ -148,14 +149,10 @@ Expected<CalibrationSet> ElementCsvReader::parse(const QString &text, const QStr
         set.elements.push_back(s);
     }
 
-    // Duplicate detection: the same series with the same numbers in every column.
-    struct Seen
-    {
-        bool unloading;
-        std::vector<double> values;
-        int line;
-    };
-    std::vector<Seen> seen;
+    // Duplicate detection: the same series with the same numbers in every column. Kept in an
+    // ordered map (the line of each row first seen), not scanned: a scan made a 300,000-row file
+    // take minutes.
+    std::map<std::pair<bool, std::vector<double>>, int> seen;
     for (const CsvTable::Row &row : t.rows()) {
         bool unloading = false;
         if (seriesCol >= 0) {
@@ -180,13 +177,10 @@ Expected<CalibrationSet> ElementCsvReader::parse(const QString &text, const QStr
                 return v.error();
             values.push_back(*v);
         }
-        for (const Seen &s : seen) {
-            if (s.unloading == unloading && s.values == values)
-                return makeError(
-                    QStringLiteral("duplicate row: the same load and voltages as line %1").arg(s.line),
-                    sourceName, row.line, t.header().at(loadCol));
-        }
-        seen.push_back(Seen {unloading, values, row.line});
+        if (const auto [it, fresh] = seen.try_emplace({unloading, values}, row.line); !fresh)
+            return makeError(
+                QStringLiteral("duplicate row: the same load and voltages as line %1").arg(it->second),
+                sourceName, row.line, t.header().at(loadCol));
         for (std::size_t k = 0; k < elementCols.size(); ++k) {
             ElementSeries &s = set.elements[k];
             if (unloading) {
@@ -213,12 +207,13 @@ Expected<void> ElementCsvReader::validate(const ElementSeries &series)
 {
     if (auto ok = checkSeries(series, series.sourceFile, QStringLiteral("load"), 0); !ok)
         return ok;
-    for (std::size_t i = 0; i < series.loadsN.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (series.loadsN[i] == series.loadsN[j] && series.volts[i] == series.volts[j])
-                return makeError(QStringLiteral("row %1 repeats row %2").arg(i).arg(j), series.sourceFile,
-                                 i < series.lines.size() ? series.lines[i] : 0,
-                                 QStringLiteral("element_%1_V").arg(series.element));
+    std::map<std::pair<double, double>, std::size_t> seen; // (load, volts) → first row
+    for (std::size_t i = 0; i < series.loadsN.size(); ++i) {
+        if (const auto [it, fresh] = seen.try_emplace({series.loadsN[i], series.volts[i]}, i); !fresh)
+            return makeError(QStringLiteral("row %1 repeats row %2").arg(i).arg(it->second),
+                             series.sourceFile, i < series.lines.size() ? series.lines[i] : 0,
+                             QStringLiteral("element_%1_V").arg(series.element));
+    }
     return {};
 }
 

@@ -6,6 +6,9 @@
 #include "core/profiles/ProfileStore.h"
 #include "core/profiles/WhatIf.h"
 
+#include <cstdio>
+#include <unistd.h>
+
 namespace sc::core::cli {
 
 void ProfileWhatifCommand::configure(QCommandLineParser &parser) const
@@ -53,9 +56,11 @@ int ProfileWhatifCommand::run(const QCommandLineParser &parser, const QStringLis
         out.error(active.error());
         return kExitFailure;
     }
+    // Progress for a person at a terminal; nothing for scripts and logs (as learn's bar).
+    const bool terminal = ::isatty(fileno(stderr)) != 0;
     auto result
         = profiles::WhatIf::run(*candidate, active->profile, assemblies, seed, [&](int done, int total) {
-              if (!out.json())
+              if (!out.json() && terminal)
                   out.progress(QStringLiteral("\rsimulated %1 of %2 assemblies").arg(done).arg(total));
           });
     if (!out.json())

@@ -173,6 +173,35 @@ private Q_SLOTS:
         QCOMPARE(missing.exitCode, 2);
     }
 
+    void checkGatesOnATolerance_data()
+    {
+        // The shipped set's largest errors are 0.02-0.04 % FS per axis (checkJson).
+        QTest::addColumn<QString>("tolerance");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<bool>("within");
+        QTest::newRow("1 % FS: every axis within") << "1" << 0 << true;
+        QTest::newRow("0.01 % FS: every axis beyond") << "0.01" << 1 << false;
+        QTest::newRow("zero is no tolerance") << "0" << 2 << false;
+        QTest::newRow("not a number") << "tight" << 2 << false;
+    }
+    void checkGatesOnATolerance()
+    {
+        QFETCH(QString, tolerance);
+        QFETCH(int, exitCode);
+        QFETCH(bool, within);
+        const Run r
+            = cli({QStringLiteral("calibrate"), QStringLiteral("check"), kData + "sensor_v2_loading_set.csv",
+                   QStringLiteral("--calibration"), kData + "sensor_v2_calibration.json",
+                   QStringLiteral("--tolerance"), tolerance, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, exitCode);
+        if (exitCode == 2)
+            return;
+        QCOMPARE(r.json().value(QStringLiteral("within_tolerance")).toBool(), within);
+        QCOMPARE(r.json().value(QStringLiteral("axes_beyond_tolerance")).toArray().size(), within ? 0 : 6);
+        if (!within)
+            QVERIFY2(r.err.contains("exceeds 0.01 % FS on Fx"), r.err.constData());
+    }
+
     void atiImportExport()
     {
         Run r = cli({QStringLiteral("calibrate"), QStringLiteral("import-ati"), kFixtures + "ati_ft99001.cal",

@@ -324,6 +324,13 @@ private Q_SLOTS:
                      .value(QStringLiteral("moves"))
                      .toArray(),
                  candidate);
+        // Human text into a log (stderr is no terminal here): the table, and no progress lines.
+        QStringList human = args;
+        human.removeAll(QStringLiteral("--json"));
+        const Run text = cli(human);
+        QVERIFY2(text.exitCode == 0, text.err.constData());
+        QVERIFY(!text.out.isEmpty());
+        QVERIFY2(!text.err.contains("simulated"), text.err.constData());
         QCOMPARE(cli({QStringLiteral("profile"), QStringLiteral("whatif"), thesis,
                       QStringLiteral("--assemblies"), QStringLiteral("0")})
                      .exitCode,

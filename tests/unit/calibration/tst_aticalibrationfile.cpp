@@ -146,6 +146,9 @@ private Q_SLOTS:
                                          "<UserAxis Name=\"Fx\" values=\"1 0 0 0 0 0\" max=\"big\"/>\n")
                                  << "max=\"big\"";
         QTest::newRow("singular") << wrap(kUnits, userAxes(-1, "0 0 0 0 0 0")) << "singular";
+        QTest::newRow("negative max")
+            << wrap(kUnits, userAxes(0) + "<UserAxis Name=\"Fx\" values=\"2 0 0 0 0 0\" max=\"-5\"/>\n")
+            << "max=\"-5\" must be greater than 0";
     }
     void refusesMalformed()
     {
