@@ -51,7 +51,13 @@ public:
     }
     void error(const calibration::Error &e)
     {
-        m_err << "splinecell-cli: " << e.toString() << Qt::endl;
+        // A message may quote the input, and the input may be binary: no control characters
+        // (a NUL, an escape sequence) reach the terminal or the log.
+        QString text = e.toString();
+        for (QChar &c : text)
+            if (c.category() == QChar::Other_Control && c != QLatin1Char('\n') && c != QLatin1Char('\t'))
+                c = QChar(0xFFFD);
+        m_err << "splinecell-cli: " << text << Qt::endl;
         if (!m_firstError)
             m_firstError = e;
     }

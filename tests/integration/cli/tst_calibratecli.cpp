@@ -173,6 +173,22 @@ private Q_SLOTS:
         QCOMPARE(missing.exitCode, 2);
     }
 
+    void binaryInputIsNotEchoedRaw()
+    {
+        // The error quotes the bad cell; a binary file's NULs and escapes must not reach stderr.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("bin.csv"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray("load_kgf,element_1_V\n1.0,\x1b[31m\x00\x07x\n", 34));
+        f.close();
+        const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("elements"), path});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("bin.csv"), r.err.constData());
+        for (const char c : r.err)
+            QVERIFY2(c == '\n' || static_cast<unsigned char>(c) >= 0x20, r.err.toHex().constData());
+    }
+
     void checkGatesOnATolerance_data()
     {
         // The shipped set's largest errors are 0.02-0.04 % FS per axis (checkJson).
