@@ -142,7 +142,9 @@ private Q_SLOTS:
         QVERIFY2(back, qPrintable(back ? QString() : back.error().toString()));
         QVERIFY(back->builtIn);
         QVERIFY(store.active()->info.builtIn);
-        for (const auto &i : *store.list())
+        const auto afterBack = store.list(); // kept alive for the loop
+        QVERIFY(afterBack);
+        for (const auto &i : *afterBack)
             QVERIFY(!i.active);
         QVERIFY(store.activate(QStringLiteral("line-3"), std::nullopt, engineer())); // as before
 
