@@ -337,6 +337,20 @@ void CellWorker::runNext()
         finishBatch(r.abortReason);
         return;
     }
+    if (!m_simCell && r.abortReason.startsWith(assembly::AssemblyController::abortDislocated())) {
+        // The simulated cell re-seats its springs before the next part (runOne); on the real
+        // cell only the operator can, and a shaft that was never gripped (a lost close-gripper
+        // byte, which the controller does not confirm: PROTOCOLS.md) ends the same way. So the
+        // batch stops here, faulted, until the operator resets — as `splinecell-cli run` does.
+        const QString reason
+            = QStringLiteral("%1 (assembly %2): re-seat the PCD's springs and check that the "
+                             "gripper holds a shaft, then reset")
+                  .arg(r.abortReason)
+                  .arg(m_done - 1);
+        Q_EMIT errorOccurred(reason);
+        finishBatch(reason, CellState::Faulted);
+        return;
+    }
     if (const auto &unload = m_controller->unloadFailure()) {
         // The part went in, but the gripper may still be in the hole or hold no next shaft.
         const QString reason = QStringLiteral("%1: unloading assembly %2 failed: %3")
@@ -354,12 +368,14 @@ void CellWorker::runNext()
     QMetaObject::invokeMethod(this, &CellWorker::runNext, Qt::QueuedConnection);
 }
 
-void CellWorker::finishBatch(const QString &reason)
+void CellWorker::finishBatch(const QString &reason, std::optional<CellState> state)
 {
     m_strategy.reset();
     m_lock.reset();
     if (m_eStop->isCancelled())
         setState(CellState::EStopped, reason);
+    else if (state)
+        setState(*state, reason);
     else if (reason.startsWith(assembly::AssemblyController::abortLink()))
         setState(CellState::Faulted, reason);
     else

@@ -22,6 +22,7 @@
 #include <QObject>
 
 #include <memory>
+#include <optional>
 #include <unordered_set>
 
 namespace sc::core::device {
@@ -94,7 +95,8 @@ private:
     void buildController();
     bool prepareBatch(const BatchRequest &request, const access::Session &session);
     void runNext();
-    void finishBatch(const QString &reason);
+    /// Ends the batch in @p state, or in the state the reason implies (faulted for a link fault).
+    void finishBatch(const QString &reason, std::optional<CellState> state = std::nullopt);
     void setState(CellState state, const QString &detail = {});
     calibration::SensorChain activeChain();
     assembly::AssemblyResult runOne(int index);

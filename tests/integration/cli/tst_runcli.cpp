@@ -2,6 +2,7 @@
 // whole assemblies over serial with the `learn` report, and faults injected mid-assembly — a
 // clear error, the shaft retracted when the robot still answers, no hang, the database
 // consistent.
+#include "tests/support/EmulatorProcess.h"
 #include "tests/support/ProgramRun.h"
 
 #include <QDir>
@@ -20,56 +21,8 @@ namespace {
 
 using Run = sc::tests::ProgramRun;
 
-/// How long the emulator may take to start serving.
-constexpr int kServingTimeoutMs = 30000;
-
-/// The emulator, serving both protocols on pseudo-terminals in @p dir until destroyed.
-class Emulator
-{
-public:
-    Emulator(const QString &dir, const QString &fault)
-        : m_robot(dir + QStringLiteral("/robot"))
-        , m_sensor(dir + QStringLiteral("/sensor"))
-    {
-        QStringList args {QStringLiteral("emulate"), QStringLiteral("--robot-link"), m_robot,
-                          QStringLiteral("--sensor-link"), m_sensor};
-        if (!fault.isEmpty())
-            args << QStringLiteral("--fault") << fault;
-        m_process.setProcessChannelMode(QProcess::MergedChannels);
-        m_process.start(QStringLiteral(SPLINECELL_CLI_PATH), args);
-    }
-    ~Emulator()
-    {
-        m_process.write("quit\n");
-        m_process.closeWriteChannel();
-        if (!m_process.waitForFinished(5000)) {
-            m_process.kill();
-            m_process.waitForFinished();
-        }
-    }
-    /// Whether the emulator said it serves (and made its links): a poll for QTRY_*, which runs
-    /// the event loop that reads the process output in between.
-    bool serving()
-    {
-        m_seen += m_process.readAll();
-        return m_seen.contains("serving") && QFile::exists(m_robot) && QFile::exists(m_sensor);
-    }
-    /// Everything the emulator printed so far (its fault log names the command each fault hit).
-    QByteArray output()
-    {
-        m_process.waitForReadyRead(100);
-        m_seen += m_process.readAll();
-        return m_seen;
-    }
-    QString robot() const { return m_robot; }
-    QString sensor() const { return m_sensor; }
-
-private:
-    QString m_robot;
-    QString m_sensor;
-    QProcess m_process;
-    QByteArray m_seen; ///< its output so far
-};
+using Emulator = sc::tests::EmulatorProcess;
+constexpr int kServingTimeoutMs = Emulator::kServingTimeoutMs;
 
 Run cli(const QStringList &args)
 {
