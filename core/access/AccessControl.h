@@ -28,7 +28,9 @@ public:
                            QObject *parent = nullptr);
     ~AccessControl() override;
 
+    /// Who is acting now: pass it with every change into core. GUI thread, like the whole class.
     const Session &session() const { return m_session; }
+    /// Idle time after which checkIdle() logs out, in s (default kDefaultIdleLogoutSeconds).
     void setIdleLogoutSeconds(int seconds);
     int idleLogoutSeconds() const { return m_idleSeconds; }
 
@@ -38,12 +40,22 @@ public:
     void checkIdle(const QDateTime &now = QDateTime::currentDateTimeUtc());
 
 public Q_SLOTS:
+    /// Checks the password on the account thread; the answer is sessionChanged() or loginFailed().
     void login(const QString &name, const QString &password);
+    /// Back to the anonymous operator (emits sessionChanged()); does nothing while access control is off.
     void logout();
+    /// Asks the account thread for the list; it comes back as accountsListed(), and switches access
+    /// control on or off when the first account was added or the last one removed.
     void refreshAccounts();
+    /// Queued to the account thread as the current session (which needs the admin level); the result
+    /// comes as operationFinished(), then accountsListed().
     void addAccount(const QString &name, sc::core::access::AccessLevel level, const QString &password);
+    /// Queued like addAccount(); the last admin cannot be removed unless it is the last account.
     void removeAccount(const QString &name);
+    /// Queued like addAccount(); the last admin cannot be demoted.
     void setAccountLevel(const QString &name, sc::core::access::AccessLevel level);
+    /// Queued to the account thread: an admin may set anyone's, a logged-in user their own; the result
+    /// comes as operationFinished() only (the list does not change).
     void setAccountPassword(const QString &name, const QString &password);
 
 Q_SIGNALS:

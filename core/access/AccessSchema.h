@@ -10,6 +10,8 @@ namespace sc::core::access {
 class AccessSchema
 {
 public:
+    /// Migration 4: tables `users` and `audit_log`, and the triggers that refuse UPDATE and DELETE
+    /// on the log.
     static storage::Migration migration();
     /// @brief Migration 7: the audit log's head (its newest row's id and hash), so that rows cut
     /// off the end are found as well; seeded from the log as it stands.

@@ -34,15 +34,22 @@ public:
     explicit AccountStore(storage::Database &db, Clock clock = {},
                           int iterations = PasswordHash::kDefaultIterations);
 
+    /// False on a fresh install (access control off); an error only when the table cannot be read.
     calibration::Expected<bool> hasAccounts() const;
     /// The session a program starts with: access control off when there are no accounts,
     /// operator (not logged in) otherwise.
     calibration::Expected<Session> startupSession() const;
+    /// Every account, sorted by name (no password digests).
     calibration::Expected<QList<Account>> list() const;
 
+    /// Needs the admin level (the first account must itself be an admin); names are 1–64 of
+    /// `[A-Za-z0-9_.-]`, passwords at least kMinPasswordLength. Audited in the same transaction.
     calibration::Expected<void> add(const Session &by, const QString &name, AccessLevel level,
                                     const QString &password);
+    /// Refuses to remove the last admin unless it is the last account (access control is then off
+    /// again). Needs the admin level; audited in the same transaction.
     calibration::Expected<void> remove(const Session &by, const QString &name);
+    /// Refuses to demote the last admin. Needs the admin level; audited in the same transaction.
     calibration::Expected<void> setLevel(const Session &by, const QString &name, AccessLevel level);
     /// Admins may set anyone's password; a logged-in user may set their own.
     calibration::Expected<void> setPassword(const Session &by, const QString &name, const QString &password);

@@ -30,11 +30,17 @@ public:
     ~AccountWorker() override;
 
 public Q_SLOTS:
+    /// Answers loggedIn() or loginFailed() (also when the database cannot be opened).
     void login(const QString &name, const QString &password);
+    /// Answers listed(); accessControlOff is true when there are no accounts.
     void list();
+    /// @p level is an AccessLevel as int. Answers operationFinished(), then listed().
     void add(const sc::core::access::Session &by, const QString &name, int level, const QString &password);
+    /// Answers operationFinished(), then listed().
     void remove(const sc::core::access::Session &by, const QString &name);
+    /// @p level is an AccessLevel as int. Answers operationFinished(), then listed().
     void setLevel(const sc::core::access::Session &by, const QString &name, int level);
+    /// Answers operationFinished() only.
     void setPassword(const sc::core::access::Session &by, const QString &name, const QString &password);
     /// Works out the startup session (access control off, or operator).
     void startup();

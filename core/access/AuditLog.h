@@ -37,10 +37,15 @@ struct AuditVerification
 class AuditLog
 {
 public:
+    /// Appends a row chained to the newest one and moves the head; stamps the time (UTC) and the
+    /// session's actor. Opens no transaction: call it inside the change's own.
     static calibration::Expected<AuditRecord> append(QSqlDatabase &db, const Session &session,
                                                      const QString &action, const QString &target,
                                                      const QString &before, const QString &after);
+    /// Newest first; @p limit ≤ 0 for all rows.
     static calibration::Expected<QList<AuditRecord>> list(QSqlDatabase &db, int limit = -1);
+    /// Walks the chain from the first row and checks the head; an error only when the log cannot be
+    /// read (a broken chain is a result with ok = false).
     static calibration::Expected<AuditVerification> verify(QSqlDatabase &db);
 
     /// SHA-256 (hex) over the record's fields and the previous hash, length-prefixed.

@@ -18,6 +18,8 @@ public:
     using QObject::QObject;
 
 public Q_SLOTS:
+    /// Opens its own connection (never creates the file), then answers loaded() or failed().
+    /// @p limit as in AuditLog::list(); the verification covers the whole log.
     void load(const QString &databasePath, int limit);
 
 Q_SIGNALS:

@@ -18,6 +18,8 @@ public:
     static constexpr int kSaltBytes = 16;
     static constexpr int kDigestBytes = 32;
 
+    /// A new digest with a fresh random salt (two calls never give the same string); takes a
+    /// visible fraction of a second at the default iterations: keep it off the GUI thread.
     static QString make(const QString &password, int iterations = kDefaultIterations);
     /// True when @p password matches @p stored (constant-time comparison); false for a
     /// malformed @p stored.

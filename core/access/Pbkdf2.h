@@ -14,6 +14,8 @@ namespace sc::core::access {
 class Pbkdf2
 {
 public:
+    /// The first @p keyLength bytes of the derived key DK (RFC 8018 §5.2); an @p iterations below 1
+    /// counts as 1.
     static QByteArray derive(QCryptographicHash::Algorithm algorithm, const QByteArray &password,
                              const QByteArray &salt, int iterations, int keyLength);
 };

@@ -25,6 +25,7 @@ struct Session
     static Session accessControlDisabled();
     /// Accounts exist but nobody is logged in: operator level.
     static Session anonymousOperator();
+    /// @p user logged in at @p at (UTC) with @p level.
     static Session loggedIn(const QString &user, AccessLevel level, const QDateTime &at);
 
     /// The name the audit log records.
@@ -32,6 +33,7 @@ struct Session
     /// A status-bar description, e.g. "Engineer: alice" or "Access control off (no accounts)".
     QString describe() const;
 
+    /// True at or above the permission's required level, and always while access control is off.
     bool allows(Permission permission) const;
     /// Success, or an Error that says what is needed and who is logged in.
     calibration::Expected<void> require(Permission permission) const;
