@@ -52,6 +52,8 @@ public:
     AssemblyController(cell::RobotLink &robot, ForceReader &forces, const learning::TuningProfile &profile,
                        const AssemblyGeometry &geometry);
 
+    /// @brief Callbacks made on run()'s thread, synchronously: every MoveRecord as it is recorded, and
+    /// every phase change (the first phase of each assembly included).
     void setObserver(Observer observer) { m_observer = std::move(observer); }
     /// @brief Tokens looked at between moves and inside guarded moves: @p stop ends the assembly
     /// with a retract, @p eStop without any further motion. Either may be null.
@@ -65,18 +67,29 @@ public:
     /// the assembly itself stands, but no further part may be started.
     const std::optional<calibration::Error> &unloadFailure() const { return m_unloadFailure; }
 
+    /// @brief A copy taken at construction; the thresholds and limits every run() uses.
     const learning::TuningProfile &profile() const { return m_profile; }
+    /// @brief A copy taken at construction: the nominal hole pose and the approach/insertion depths, m.
     const AssemblyGeometry &geometry() const { return m_geometry; }
 
     /// Abort reasons (stable strings: the CLI, the database and the panels use them).
     static QString abortJammedTwice() { return QStringLiteral("jammed twice"); }
+    /// A sudden drop of the PCD's compression or torsion load, or the bottom passed without its
+    /// force: the springs gave way (§4.3 item 7).
     static QString abortDislocated() { return QStringLiteral("PCD dislocated"); }
+    /// A reading beyond the PCD's capacity (Table IV) before insertion; in insertion it is a jam.
     static QString abortForceLimit() { return QStringLiteral("force limit"); }
+    /// The profile's termination.maxMoves reached.
     static QString abortMoveLimit() { return QStringLiteral("move limit"); }
+    /// The strategy had no next move.
     static QString abortSearchExhausted() { return QStringLiteral("search exhausted"); }
+    /// The stop token was cancelled; a shaft already moved is retracted.
     static QString abortStopped() { return QStringLiteral("stopped"); }
+    /// The e-stop token was cancelled; nothing more is commanded.
     static QString abortEmergencyStop() { return QStringLiteral("emergency stop"); }
+    /// A robot or sensor command failed; the link's message follows after ": ".
     static QString abortLink() { return QStringLiteral("link failure"); }
+    /// Not produced by run() at present: a bottom passed without its force aborts as abortDislocated().
     static QString abortBottomMissing() { return QStringLiteral("bottom not found"); }
 
 private:

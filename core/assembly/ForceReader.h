@@ -47,9 +47,11 @@ public:
     calibration::Expected<calibration::Wrench> tare(int samples = 16, double thetaRad = 0.0);
     /// @brief Sets the bias (sensor frame; the residual a tare keeps, as stored by TareStore).
     void setBias(const calibration::Wrench &bias) { m_bias = bias; }
+    /// @brief The bias in use (sensor frame, N and N·m).
     const calibration::Wrench &bias() const { return m_bias; }
     /// @brief The payload whose weight is taken off every reading from now on.
     void setPayload(const live::PayloadCompensation &payload) { m_payload = payload; }
+    /// @brief The payload taken off every reading (no payload until setPayload()).
     const live::PayloadCompensation &payload() const { return m_payload; }
 
     /// @brief One reading less payload and tare, base axes, at tool rotation @p thetaRad.
@@ -57,6 +59,7 @@ public:
 
     /// @brief The raw sample behind the last read().
     const cell::RawSample &lastSample() const { return m_last; }
+    /// @brief The calibration the counts go through (a copy taken at construction).
     const calibration::SensorChain &chain() const { return m_chain; }
     /// @brief Rotates the sensor-frame wrench @p s by @p thetaRad about Z (sensor → base axes).
     static calibration::Wrench toBase(const calibration::Wrench &s, double thetaRad);

@@ -56,6 +56,7 @@ public:
         int lateral = 0;
         int rotation = 0;
         int insertion = 1;
+        /// The whole count, compared with an assembly's number of moves.
         int total() const { return approach + lateral + rotation + insertion; }
     };
 
@@ -90,6 +91,9 @@ public:
     /// @brief The geometric capture regions (the chamfers alone), a lower bound of the measured ones.
     static Capture geometricCapture(const sim::PartProfile &part);
 
+    /// @brief The count for parts with @p errors: lateral moves on the lattice of the profile's X/Y
+    /// increments (up to its largest search size each) into the capture radius widened by the robot's
+    /// repeatability, and rotations of up to Move::kMaxSteps increments into the capture angle.
     static Breakdown count(const sim::PartErrors &errors, const sim::PartProfile &part,
                            const learning::TuningProfile &profile, const Robot &robot,
                            const Capture &capture);

@@ -38,9 +38,12 @@ public:
     /// @brief Starts from zero.
     void clear();
 
+    /// @brief Finished assemblies, aborted ones included.
     int cycles() const { return m_cycles; }
     int successes() const { return m_successes; }
+    /// @brief cycles() − successes().
     int aborts() const { return m_cycles - m_successes; }
+    /// @brief Successes without a jam restart.
     int firstTimeThrough() const { return m_firstTimeThrough; }
     /// @brief Retracts noted in the assembly in progress.
     int currentRetracts() const { return m_currentRetracts; }
@@ -49,6 +52,7 @@ public:
 
     /// @brief None before the first cycle.
     std::optional<double> lastCycleTimeS() const;
+    /// @brief Over every finished cycle, aborted ones too, s; none before the first cycle.
     std::optional<double> meanCycleTimeS() const;
     /// @brief Sample standard deviation; none below two cycles.
     std::optional<double> cycleTimeSigmaS() const;

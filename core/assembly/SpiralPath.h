@@ -21,7 +21,9 @@ public:
 
     /// @brief The next probe move; nullopt once the spiral has reached its maximum radius.
     std::optional<learning::Move> next();
+    /// @brief Starts a new spiral around the shaft's current position (first leg +X, one arc step).
     void reset();
+    /// @brief Probe moves handed out since the last reset().
     int probes() const { return m_probes; }
 
 private:
