@@ -44,15 +44,22 @@ public:
     /// Human-readable description, e.g. "simulated SCARA" or "Adept on /dev/ttyUSB0".
     virtual QString description() const = 0;
 
+    /// Connects to the robot; call it on the thread that will use the link. The error says why
+    /// (port missing or held by another program, for the serial link).
     virtual Expected<void> open() = 0;
+    /// Disconnects; calls fail until the next open() (no automatic reconnect after it).
     virtual void close() = 0;
+    /// False before open(), after close(), and after an unplug of a serial link.
     virtual bool isOpen() const = 0;
 
     /// Current pose as the controller reports it.
     virtual Expected<Pose> where() = 0;
     /// Move to @p target and return the pose reached.
     virtual Expected<Pose> moveTo(const Pose &target) = 0;
+    /// Closes (true) or opens the gripper. The Adept does not answer this command: success means
+    /// the controller answered a `where` after it, not that the gripper moved.
     virtual Expected<void> setGripperClosed(bool closed) = 0;
+    /// Moves to the controller's home pose; returns the pose reached.
     virtual Expected<Pose> home() = 0;
 
     /**

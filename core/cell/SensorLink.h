@@ -35,12 +35,19 @@ class SensorLink
 public:
     virtual ~SensorLink() = default;
 
+    /// Human-readable description, e.g. "simulated wrist sensor (16-bit DAQ)".
     virtual QString description() const = 0;
+    /// Connects to the sensor; call it on the thread that will read. The error says why.
     virtual Expected<void> open() = 0;
+    /// Disconnects; read() fails until the next open() (no automatic reconnect after it).
     virtual void close() = 0;
+    /// False before open(), after close(), and after an unplug of a serial link.
     virtual bool isOpen() const = 0;
 
+    /// One sample taken after the call began (raw int16 counts); an error on a closed or lost link,
+    /// a timeout or a garbled answer. Blocks up to the link's answer timeout.
     virtual Expected<RawSample> read() = 0;
+    /// Counters since the link was made; open() and reconnects do not reset them.
     virtual SensorLinkStats stats() const = 0;
 };
 
