@@ -35,6 +35,7 @@ public:
 
     /// @brief Consumes @p bytes; returns the commands (and errors) they complete.
     std::vector<Event> feed(QByteArrayView bytes);
+    /// @brief Forgets a move half received; ready for the next command byte.
     void reset();
     /// @brief True while a move's fields are still being received.
     bool inMove() const { return m_inMove; }

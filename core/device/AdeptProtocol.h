@@ -63,7 +63,9 @@ public:
     /// @brief True for the bytes that may appear in a number line (digits, sign, point, exponent, blank).
     static bool isNumberByte(char c);
 
+    /// @brief The command a byte 0x01–0x05 stands for; nullopt for any other byte.
     static std::optional<AdeptCommand> commandFromByte(std::uint8_t byte);
+    /// @brief "where", "move", "close gripper", "open gripper" or "home", for messages.
     static QString commandName(AdeptCommand command);
     /// @brief "X", "Y", "Z" or "T".
     static QString fieldName(int fieldIndex);

@@ -27,6 +27,7 @@ public:
     void reset();
     /// @brief Consumes @p bytes; returns the status after them.
     Status feed(QByteArrayView bytes);
+    /// @brief The status after the last feed(); NeedMore after reset().
     Status status() const { return m_status; }
     /// @brief The fields in controller units (mm, mm, mm, deg); valid once Complete.
     const std::array<double, AdeptProtocol::kFieldCount> &fields() const { return m_fields; }

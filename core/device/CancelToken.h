@@ -21,6 +21,7 @@ public:
     void cancel();
     /// @brief Clears the flag; thread-safe.
     void clear();
+    /// @brief True from cancel() until clear(); any thread.
     bool isCancelled() const { return m_cancelled.load(std::memory_order_acquire); }
     /// @brief Waits up to @p ms milliseconds or until cancelled; returns true when cancelled.
     bool waitFor(int ms);

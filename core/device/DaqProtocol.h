@@ -61,6 +61,7 @@ public:
     /// @brief Six samples from 12 big-endian bytes at @p in.
     static Counts readCounts(const char *in);
 
+    /// @brief "polled" or "stream", the names parseMode() reads.
     static QString modeName(SensorMode mode);
     /// @brief "polled" or "stream" (also "streaming").
     static std::optional<SensorMode> parseMode(const QString &name);

@@ -40,7 +40,9 @@ public:
     /// @brief Everything back to zero.
     void reset();
 
+    /// @brief Samples delivered, lost, duplicated and corrupt since construction or reset().
     cell::SensorLinkStats stats() const { return m_stats; }
+    /// @brief Bytes skipped while resynchronising: those before a sync, and one per corrupt frame.
     std::uint64_t discardedBytes() const { return m_discarded; }
     /// @brief Times the sequence jumped back beyond kDuplicateWindow (a card reset) and was
     /// taken as the new baseline.

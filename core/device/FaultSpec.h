@@ -54,10 +54,14 @@ struct FaultSpec
     /// @brief True when unit @p u (1-based) is hit. A Next trigger must be resolved to At first.
     bool hits(std::uint64_t u) const;
 
+    /// @brief One FAULT of the grammar above; the error names the field at fault (kind, link, a
+    /// parameter). Refuses duplicate on the robot, a stall without ms, and count ≥ every.
     static Expected<FaultSpec> parse(const QString &text);
     /// @brief Several faults separated by ';' (empty parts ignored).
     static Expected<std::vector<FaultSpec>> parseList(const QString &text);
+    /// @brief The grammar's word for @p kind, e.g. "drop".
     static QString kindName(Kind kind);
+    /// @brief "robot" or "sensor".
     static QString linkName(Link link);
 };
 

@@ -28,8 +28,11 @@ public:
     /// @brief Creates the pair; with @p symlinkPath, points that path at the slave (replacing an
     /// old symlink there, refusing to replace anything else).
     Expected<void> open(const QString &symlinkPath = {});
+    /// @brief Closes both ends and removes the symlink, unless it now points elsewhere (another
+    /// emulator took the path). Safe to call twice.
     void close();
     bool isOpen() const { return m_master >= 0; }
+    /// @brief The emulator's end (non-blocking); −1 when closed. Owned by this object.
     int masterFd() const { return m_master; }
     /// The slave device, e.g. "/dev/pts/3".
     QString slaveName() const { return m_slaveName; }

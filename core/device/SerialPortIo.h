@@ -39,7 +39,9 @@ public:
     /// @brief Creates the port on the calling thread, applies @p settings and opens it by its
     /// resolved path, locked (flock) so that no other link opens the same device under any name.
     Expected<void> open(const SerialSettings &settings);
+    /// @brief Closes and destroys the port; safe when already closed.
     void close();
+    /// @brief False after close() and after an unplug closed the port.
     bool isOpen() const;
     /// @brief The settings of the last open() (the port name even after a failure).
     const SerialSettings &settings() const { return m_settings; }
@@ -56,6 +58,7 @@ public:
 
     /// @brief Records @p failure and returns an Error "ROLE: WHAT: DETAIL" whose file is the port.
     Error fail(LinkFailure failure, const QString &what, const QString &detail);
+    /// @brief The kind of the last failure; None after a successful open() or clearFailure().
     LinkFailure lastFailure() const { return m_lastFailure; }
     void clearFailure() { m_lastFailure = LinkFailure::None; }
 

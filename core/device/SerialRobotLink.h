@@ -44,8 +44,11 @@ public:
     Expected<void> reopen();
     /// @brief Cancel the call in progress (and later ones, until clearCancel()); any thread.
     void cancel() { m_cancel.cancel(); }
+    /// @brief Re-arms the link after cancel(): the owner calls it after stopping, before the retract.
     void clearCancel() { m_cancel.clear(); }
+    /// @brief The token cancel() sets, for waits outside the link; lives as long as the link.
     CancelToken &cancelToken() { return m_cancel; }
+    /// @brief The kind of the last failed call; None after the next successful answer.
     LinkFailure lastFailure() const { return m_io.lastFailure(); }
     const SerialRobotSettings &settings() const { return m_settings; }
     /// Quiet time that ends the wait for late answers after a failed `where`.

@@ -39,16 +39,23 @@ public:
     /// @brief Streaming: every sample decoded since the last call, waiting up to @p waitMs for
     /// at least one (0: no wait). Polled: one read().
     Expected<std::vector<cell::RawSample>> readAvailable(int waitMs);
+    /// @brief Closes and opens the port again (after an unplug, when the port is back); counts a
+    /// reconnect and restarts the sequence baseline (the card's numbers may have wrapped meanwhile).
     Expected<void> reopen();
+    /// @brief Cancel the call in progress (and later ones, until clearCancel()); any thread.
     void cancel() { m_cancel.cancel(); }
+    /// @brief Re-arms the link after cancel().
     void clearCancel() { m_cancel.clear(); }
+    /// @brief The token cancel() sets; lives as long as the link.
     CancelToken &cancelToken() { return m_cancel; }
+    /// @brief The kind of the last failed call; None after the next sample read.
     LinkFailure lastFailure() const { return m_io.lastFailure(); }
     const SerialSensorSettings &settings() const { return m_settings; }
     /// Bytes skipped while resynchronising (streaming) or dropped as stale before a poll.
     quint64 discardedBytes() const;
     /// Samples dropped because readAvailable() was not called often enough.
     quint64 queueOverflows() const { return m_overflow; }
+    /// Successful reopen() calls, manual or automatic (autoReconnect).
     quint64 reconnects() const { return m_reconnects; }
 
 private:
