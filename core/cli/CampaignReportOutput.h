@@ -14,6 +14,8 @@ namespace sc::core::cli {
 class CampaignReportOutput
 {
 public:
+    /// @brief The JSON document (every assembly and the summary) or, in text mode, the table under
+    /// @p heading. @p excludeFirst only labels the GI_S line: pass the value the summary was made with.
     static void write(const assembly::Campaign::Report &report, const QString &heading, int excludeFirst,
                       CliOutput &out);
 };

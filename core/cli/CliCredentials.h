@@ -32,7 +32,10 @@ public:
         access::Session session;
     };
 
+    /// @brief Adds `--user NAME` to @p parser.
     static void add(QCommandLineParser &parser);
+    /// @brief Without --user, the startup session (access control off, or operator); with it, a
+    /// login. An empty password is refused without counting as a failed attempt (no lockout).
     static calibration::Expected<access::Session> session(const QCommandLineParser &parser,
                                                           access::AccountStore &accounts);
     /// @brief Opens the database of --db and signs in to it (--user); prints the error (which

@@ -26,6 +26,7 @@ public:
         , m_err(err)
     { }
 
+    /// JSON mode (--json): text() is dropped and stdout carries one document. Set before run().
     void setJson(bool json) { m_json = json; }
     bool json() const { return m_json; }
 
@@ -49,6 +50,8 @@ public:
         e.message = message;
         error(e);
     }
+    /// The error's text on stderr, control characters replaced by U+FFFD; the first one is kept for
+    /// finish().
     void error(const calibration::Error &e)
     {
         // A message may quote the input, and the input may be binary: no control characters

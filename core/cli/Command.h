@@ -23,6 +23,7 @@ public:
     virtual QStringList words() const = 0;
     /// One line for the command list.
     virtual QString summary() const = 0;
+    /// Adds the command's own options and positional arguments (the application adds --help and --json).
     virtual void configure(QCommandLineParser &parser) const = 0;
     /// @p positional holds the arguments after the command words.
     virtual int run(const QCommandLineParser &parser, const QStringList &positional, CliOutput &out) = 0;

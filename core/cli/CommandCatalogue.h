@@ -14,6 +14,7 @@ namespace sc::core::cli {
 class CommandCatalogue
 {
 public:
+    /// A new instance of every command, in the order of the help text; the caller owns them.
     static std::vector<std::unique_ptr<Command>> all();
 };
 

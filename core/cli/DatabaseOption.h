@@ -21,6 +21,7 @@ public:
     /// up on the spot); one that writes creates it, but only in a folder that exists.
     enum class Use { Reads, Writes };
 
+    /// Adds `--db FILE`; its help text shows the default path.
     static void add(QCommandLineParser &parser);
     /// The file --db names, or Database::defaultPath().
     static QString path(const QCommandLineParser &parser);
