@@ -35,6 +35,7 @@ public:
     /// The state of @p wrench in @p phase.
     State discretise(const calibration::Wrench &wrench, TaskPhase phase) const;
 
+    /// The region edges per axis (N, N·m), as given at construction.
     const std::array<AxisEdges, kAxes> &edges() const { return m_edges; }
 
 private:

@@ -29,6 +29,7 @@ struct ExampleSequence
     std::int64_t assemblyId = 0; ///< 0 when imported or not persisted
     std::vector<SequenceStep> steps;
 
+    /// Σ E over the steps: what the experience base compares between sequences (§6.7.1).
     double totalE() const;
 
     /**

@@ -54,17 +54,23 @@ public:
         return Continuation {Move(static_cast<MoveKind>(s->move >> 4), s->move & 0x0F), s->remainingE,
                              s->sequenceId, s->position, s->remainingSteps};
     }
+    /// True when some example passes through @p state (lookup() would answer).
     bool contains(StateKey state) const { return find(state) != nullptr; }
 
     /// Step @p position of sequence @p sequenceId as a continuation (to follow a sequence).
     std::optional<Continuation> stepOf(std::uint32_t sequenceId, std::uint32_t position) const;
 
+    /// In the order added; pointers to its elements do not survive addSequence() or reset().
     const std::vector<ExampleSequence> &sequences() const { return m_sequences; }
+    /// The sequence with @p id, or nullptr; valid until the next addSequence() or reset().
     const ExampleSequence *sequence(std::uint32_t id) const;
+    /// Distinct states that have a continuation.
     std::size_t stateCount() const { return m_size; }
     std::size_t sequenceCount() const { return m_sequences.size(); }
+    /// Steps over all sequences (a state in several sequences counts each time).
     std::size_t stepCount() const { return m_steps; }
     bool isEmpty() const { return m_sequences.empty(); }
+    /// The id addSequence() gives when it is not given one: one above the largest id so far.
     std::uint32_t nextSequenceId() const { return m_nextId; }
 
     /// Forgets everything.

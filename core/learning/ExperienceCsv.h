@@ -23,8 +23,10 @@ namespace sc::core::learning {
 class ExperienceCsv
 {
 public:
+    /// Replaces @p path atomically (QSaveFile); refuses a step whose state key decodes to no State.
     static calibration::Expected<void> write(const QString &path,
                                              const std::vector<ExampleSequence> &sequences);
+    /// The sequences as the file lists them; the error gives file, line and field of the first bad line.
     static calibration::Expected<std::vector<ExampleSequence>> read(const QString &path);
 };
 

@@ -51,6 +51,7 @@ public:
         std::optional<double> giL; ///< Σ new states / Σ visited states
         int gradedForGiS = 0; ///< assemblies that entered GI_S
     };
+    /// GI_S over the tallies with ordinal ≥ @p excludeFirst, GI_L over all of them (ratios of sums).
     static Summary summarise(std::span<const AssemblyTally> tallies, int excludeFirst);
 };
 

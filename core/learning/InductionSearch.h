@@ -52,6 +52,7 @@ public:
         int sign = 0; ///< sign of the reading on that axis
         double weighted = 0.0;
     };
+    /// The axis with the largest w(|l|)·l², ties to the earlier axis in Fx, Fy, Mx, My, Mz, Fz (see above).
     static Dominant dominantComponent(const State &state, const LevelWeights &weights);
 
     /// The induced move: the first leaf of the tree.
@@ -72,9 +73,13 @@ public:
     std::optional<Move> current() const;
     /// Reports the outcome of current(): success ends the search, failure moves to the next leaf.
     void report(bool succeeded);
+    /// True once report(true) ended the search.
     bool succeeded() const { return m_succeeded; }
+    /// True when every candidate failed (or begin() found none).
     bool exhausted() const { return !m_succeeded && m_next >= m_candidates.size(); }
+    /// Moves reported so far (the successful one included).
     std::size_t tried() const { return m_next + (m_succeeded ? 1 : 0); }
+    /// The moves of this search in the order tried (the random start move first, when there is one).
     const std::vector<Move> &candidates() const { return m_candidates; }
 
 private:

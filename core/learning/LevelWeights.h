@@ -19,6 +19,7 @@ public:
         : LevelWeights(profile.weights)
     { }
 
+    /// w(|level|); a level beyond ±5 counts as 5.
     double weight(int level) const;
     /// w(|level|)·level²: one axis' share of E² — what "the dominant weighted component" compares.
     double weightedComponent(int level) const { return m_share[static_cast<std::size_t>(clampLevel(level))]; }

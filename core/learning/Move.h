@@ -48,6 +48,7 @@ struct Move
         , steps(static_cast<std::uint8_t>(s))
     { }
 
+    /// One byte: kind in the high nibble, steps in the low one (the experience base stores this).
     constexpr std::uint8_t code() const
     {
         return static_cast<std::uint8_t>((static_cast<unsigned>(kind) << 4) | (steps & 0x0Fu));
@@ -55,10 +56,14 @@ struct Move
     /// The move with @p code; nullopt when the code names no valid move.
     static std::optional<Move> fromCode(int code);
 
+    /// A real kind, with 1…kMaxSteps steps (exactly 1 for a guarded move).
     bool isValid() const;
+    /// ±X or ±Y.
     bool isTranslation() const;
+    /// ±θ.
     bool isRotation() const;
     bool isAxial() const; ///< InsertZ or RetractZ
+    /// GuardedApproach or GuardedInsert: stopped by a force level, not by its size.
     bool isGuarded() const;
     /// Same axis and size, other sign (guarded moves and None have no opposite: returned as is).
     Move opposite() const;

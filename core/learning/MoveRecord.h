@@ -25,7 +25,9 @@ enum class MoveOutcome : std::uint8_t {
     Retracted = 4, ///< a retract for a jam restart or an abort (§5.6)
 };
 
+/// "succeeded", "failed", "progressed", "stalled" or "retracted"; "unknown" outside the enum.
 QString moveOutcomeName(MoveOutcome outcome);
+/// Inverse of moveOutcomeName(); nullopt for any other text.
 std::optional<MoveOutcome> moveOutcomeFromName(const QString &name);
 
 /// "moves carried out for task execution" (§7.3.2): succeeded corrections and progressing task moves.

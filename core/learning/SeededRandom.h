@@ -16,6 +16,7 @@ public:
         : m_state(seed)
     { }
 
+    /// The next 64 random bits (SplitMix64).
     std::uint64_t next()
     {
         std::uint64_t z = (m_state += 0x9E3779B97F4A7C15ull);

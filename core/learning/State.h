@@ -37,10 +37,13 @@ struct State
     std::array<std::int8_t, kAxes> levels {};
     TaskPhase phase = TaskPhase::Approach;
 
+    /// Signed level −5…+5 of @p axis (0…5: Fx, Fy, Fz, Mx, My, Mz).
     int level(int axis) const { return levels[static_cast<std::size_t>(axis)]; }
+    /// |level(axis)|, the thesis' discretised value that E uses (§6.7).
     int magnitude(int axis) const { return std::abs(level(axis)); }
     bool isQuiet() const; ///< every axis at level 0
 
+    /// The packed key described above; unique per state, never kNoStateKey.
     StateKey key() const
     {
         StateKey k = static_cast<StateKey>(phase) << 24;

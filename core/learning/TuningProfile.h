@@ -127,6 +127,7 @@ struct CorrectiveMoves
         Move(MoveKind::PlusTheta), // Mz < 0 → +θ
     };
 
+    /// The move that corrects a reading on @p axis (0…5, Fx…Mz) of sign @p sign (0 counts as positive).
     const Move &forReading(int axis, int sign) const
     {
         return sign >= 0 ? forPositive[static_cast<std::size_t>(axis)]
@@ -188,6 +189,7 @@ struct TuningProfile
     /// "The initial 15 assembly runs were not used to evaluate the GI_S" (§7.3.2).
     int gradingExcludeFirst = 15;
 
+    /// The threshold of @p forceAxis: 0 Fx, 1 Fy, anything else Fz.
     const ForceThreshold &threshold(int forceAxis) const
     {
         return forceAxis == 0 ? fx : forceAxis == 1 ? fy : fz;

@@ -19,12 +19,15 @@ class TuningProfileJson
 public:
     static constexpr int kFormatVersion = 1;
 
+    /// The document in the file's units (mm, deg, N, N·m); the profile is not validated.
     static QJsonObject toJson(const TuningProfile &profile);
     /// @p source names the origin in errors (a file path, or empty).
     static calibration::Expected<TuningProfile> fromJson(const QJsonObject &object,
                                                          const QString &source = {});
 
+    /// Reads, parses strictly and validates @p path; errors name the file and the field's path.
     static calibration::Expected<TuningProfile> read(const QString &path);
+    /// Replaces @p path atomically (QSaveFile); the profile is written as given, not validated.
     static calibration::Expected<void> write(const QString &path, const TuningProfile &profile);
 };
 
