@@ -79,6 +79,7 @@ public:
 
     /// @brief "ok", "saturated", "stuck at rail", "open bridge", "drift", "no data".
     static QString statusName(GaugeStatus status);
+    /// @brief The limits (counts) it judges with, as create() accepted them.
     const Settings &settings() const { return m_settings; }
 
 private:

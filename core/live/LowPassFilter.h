@@ -43,6 +43,7 @@ public:
     /// @brief Forgets the history: the next sample starts from a steady state.
     void reset() { m_primed = false; }
 
+    /// @brief As create() accepted them; Kind::None for a default-constructed filter.
     const Settings &settings() const { return m_settings; }
     /// @brief "none", "1st order 10 Hz", "Butterworth 2nd order 10 Hz".
     QString describe() const;

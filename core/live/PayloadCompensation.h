@@ -66,6 +66,7 @@ public:
         return compensate(reading, scaraOrientation(thetaRad));
     }
 
+    /// @brief The payload modelled (mass 0 for a default-constructed compensation).
     const Payload &payload() const { return m_payload; }
 
     static constexpr double kMaxMassKg = 20.0; ///< the sim's tool-mass limit; far above the cell's 1.2 kg

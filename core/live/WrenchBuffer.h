@@ -42,7 +42,9 @@ public:
     std::uint64_t totalPushed() const;
     /// @brief Samples overwritten so far (pushed while the ring was full).
     std::uint64_t overwritten() const;
+    /// @brief Samples the ring holds when full; fixed at construction (at least 1).
     std::size_t capacity() const { return m_ring.size(); }
+    /// @brief Samples held now, ≤ capacity(); any thread.
     std::size_t size() const;
     /// @brief Forgets every sample (indices keep running).
     void clear();
