@@ -56,6 +56,7 @@ public:
     BatchLock &operator=(const BatchLock &) = delete;
     ~BatchLock();
 
+    /// @brief The row this lock holds (its id, pid, host and start time).
     const BatchLease &lease() const { return m_lease; }
     /// @brief Releases the lease now (the destructor then does nothing).
     calibration::Expected<void> release();

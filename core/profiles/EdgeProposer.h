@@ -40,9 +40,13 @@ public:
         std::optional<calibration::Wrench> sensorRange; ///< full scale per axis (N, N·m)
     };
 
+    /// @brief @p base with edges proposed from @p readings (per axis, N or N·m, signed) and the noise
+    /// @p sigma. Refused, naming the field, for k or a σ ≤ 0, five edges that do not fit in the
+    /// sensor range, or a result TuningProfileValidator rejects.
     static calibration::Expected<EdgeProposal>
     propose(const std::array<std::vector<double>, learning::kAxes> &readings, const NoiseFloor::Sigma &sigma,
             const learning::TuningProfile &base, const Options &options);
+    /// @brief The same with the default Options (k = 3, no sensor range).
     static calibration::Expected<EdgeProposal>
     propose(const std::array<std::vector<double>, learning::kAxes> &readings, const NoiseFloor::Sigma &sigma,
             const learning::TuningProfile &base)

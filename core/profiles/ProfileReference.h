@@ -24,6 +24,7 @@ public:
                                                                   const ProfileStore *store);
     /// @brief Splits "NAME@VERSION"; nullopt version when there is none; an error for a bad version.
     static calibration::Expected<std::pair<QString, std::optional<int>>> parseName(const QString &spec);
+    /// @brief True for a text ending in ".json" (any case) or naming an existing file.
     static bool isFile(const QString &spec);
 };
 

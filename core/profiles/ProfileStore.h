@@ -93,6 +93,7 @@ public:
         return ProfileDiff::compute(before, after);
     }
 
+    /// @brief The cell whose profiles and active choice this store reads and writes.
     const QString &cell() const { return m_cell; }
 
 private:

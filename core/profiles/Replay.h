@@ -26,6 +26,7 @@ namespace sc::core::profiles {
 class Replay
 {
 public:
+    /// @brief Replays @p assemblies in the order given (the order GI_L's "new" states depend on).
     static ReplayResult run(const std::vector<learning::AssemblyRecord> &assemblies,
                             const learning::TuningProfile &candidate);
     /// @brief Loads the assemblies with @p ids (all when empty) from @p database and replays them.

@@ -26,6 +26,7 @@ struct WhatIfCurve
     std::vector<bool> success;
     assembly::CampaignSummary summary;
 
+    /// @brief Profile, moves and success per assembly, and the summary figures.
     QJsonObject toJson() const;
 };
 
@@ -37,6 +38,7 @@ struct WhatIfResult
     WhatIfCurve candidate;
     WhatIfCurve active;
 
+    /// @brief Both curves; the seed as a string (a 64-bit value does not fit a JSON number).
     QJsonObject toJson() const;
 };
 
