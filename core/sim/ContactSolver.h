@@ -86,7 +86,9 @@ public:
     /// @brief Solves @p query into @p out.
     void solve(const PoseQuery &query, PoseSolution &out) const;
 
+    /// @brief The parts it was created with (a copy).
     const PartProfile &part() const { return m_part; }
+    /// @brief The PCD it was created with (a copy).
     const PcdProfile &pcd() const { return m_pcd; }
 
     /// Contact stiffness of the penalty contacts (parts and fixture), N/m.

@@ -51,6 +51,7 @@ public:
     /// @brief Runs all attempts.
     Result run() const;
 
+    /// @brief As create() accepted them.
     const Settings &settings() const { return m_settings; }
 
     /// @brief G2's threshold for a probability of not meshing: T = round(100·(1 − p)).

@@ -41,6 +41,7 @@ public:
 
     /// @brief The errors of assembly @p index (0-based).
     PartErrors errorsFor(std::uint64_t index) const;
+    /// @brief As create() accepted it; its seed fixes every assembly's errors.
     const Profile &profile() const { return m_profile; }
 
     /// @brief "gaussian", "uniform" or "none".

@@ -56,9 +56,13 @@ struct PartProfile
     /// @brief Checks every field; the error names the field.
     Expected<void> validate() const;
 
+    /// True for a splined pair (the spline fields apply), false for a plain one.
     bool isSpline() const { return kind == Kind::Spline; }
+    /// D/2: the major radius of a spline, the radius of a plain shaft.
     double shaftRadiusM() const { return shaftDiameterM / 2.0; }
+    /// (D + diametral clearance)/2.
     double holeRadiusM() const { return (shaftDiameterM + diametralClearanceM) / 2.0; }
+    /// d = minorDiameterRatio·D (spline only).
     double minorDiameterM() const { return minorDiameterRatio * shaftDiameterM; }
     /// Mean radius of the tooth flanks, where tooth-end contact forces act.
     double toothMeanRadiusM() const { return (shaftDiameterM + minorDiameterM()) / 4.0; }

@@ -49,9 +49,13 @@ public:
     /// @brief Validates the whole configuration, naming the field at fault.
     static Expected<std::unique_ptr<SimulatedCell>> create(const SimulatedCellConfig &config);
 
+    /// The configuration create() validated (a copy).
     const SimulatedCellConfig &config() const { return m_config; }
+    /// The chain that turns wrenches into counts: config().chain, or the thesis' sensor when none.
     const calibration::SensorChain &chain() const { return m_chain; }
+    /// The contact model of config().part and config().pcd.
     const ContactSolver &solver() const { return m_solver; }
+    /// The generator loadPart() draws from (config().errors).
     const PartErrorGenerator &partErrorGenerator() const { return m_errors; }
 
     // Parts.
@@ -65,6 +69,7 @@ public:
     /// This robot's constant accuracy offset (Table XII), m: the tool is really there relative to
     /// where it is commanded (zero when the robot errors are off; the oracle's knowledge).
     double robotBiasX() const { return m_biasX; }
+    /// The same offset along Y, m.
     double robotBiasY() const { return m_biasY; }
     /// Where the hole really is (base frame; theta = its spline phase).
     cell::Pose holeActual() const;
@@ -75,20 +80,28 @@ public:
     /// @brief A guarded move charged as one command (see RobotLink::guardedMoveTo).
     Expected<cell::GuardedMoveResult> guardedMoveTo(const cell::Pose &target, double stepM, double stepRad,
                                                     const cell::GuardPredicate &stop);
+    /// @brief moveTo() the robot profile's home pose; one command.
     Expected<cell::Pose> home();
+    /// @brief One command. Open, the shaft is released: no contact load reaches the sensor.
     void setGripperClosed(bool closed);
     bool gripperClosed() const { return m_gripperClosed; }
     /// The pose the controller reports (commanded, quantised to the resolution).
     cell::Pose reportedPose() const { return m_reported; }
     /// The pose the tool is really at (with repeatability and accuracy errors).
     cell::Pose actualPose() const { return m_actual; }
+    /// Simulated time spent in commands, s (RobotProfile's move-time model), since construction.
     double elapsedSeconds() const { return m_clockS; }
+    /// Robot commands so far (moves, guarded moves, gripper), since construction.
     int commandCount() const { return m_commands; }
 
     // PCD.
+    /// @brief Latched when a load beyond the PCD's capacity unseats its springs (§4.3 item 7); cleared
+    /// only by resetPcd().
     bool dislocated() const { return m_dislocated; }
     /// @brief Re-seats the PCD springs (the operator's reset after a dislocation).
     void resetPcd();
+    /// @brief True while a wedge is latched at the depth it formed; released by lifting the shaft
+    /// 0.2 mm above that depth, or by new parts.
     bool wedged() const { return m_latchDepth.has_value(); }
 
     // Sensor.

@@ -30,6 +30,7 @@ public:
                                                     const cell::GuardPredicate &stop) override;
     double elapsedSeconds() const override { return m_cell->elapsedSeconds(); }
 
+    /// The shared cell behind the link; the link keeps it alive.
     SimulatedCell &cell() { return *m_cell; }
 
 private:
