@@ -56,7 +56,10 @@ public:
                                                         const access::Session &by, bool activate = true);
     /// @brief All stored calibrations, newest first (optionally of one serial).
     calibration::Expected<std::vector<StoredCalibrationInfo>> list(const QString &serial = {}) const;
+    /// @brief The calibration with row @p id and its document; an error when there is none or its
+    /// stored document no longer parses.
     calibration::Expected<StoredCalibration> load(qint64 id) const;
+    /// @brief Version @p version of sensor @p serial; errors as load().
     calibration::Expected<StoredCalibration> loadVersion(const QString &serial, int version) const;
     /// @brief The active calibration, or nullopt when none was accepted yet.
     calibration::Expected<std::optional<StoredCalibration>> active() const;

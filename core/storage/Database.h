@@ -41,16 +41,23 @@ public:
     /// The default file: `<AppDataLocation>/splinecell.db`.
     static QString defaultPath();
 
+    /// Opens @p path (creating it when Options::create allows), checks it and migrates it to the
+    /// last of its migrations; every refusal above is an error naming the file. Call it on the
+    /// thread that will use the Database.
     static Expected<std::unique_ptr<Database>> open(const QString &path, const Options &options);
+    /// open() with the default Options: create when missing, quick integrity check.
     static Expected<std::unique_ptr<Database>> open(const QString &path) { return open(path, Options {}); }
 
     ~Database();
     Database(const Database &) = delete;
     Database &operator=(const Database &) = delete;
 
+    /// The absolute path of the file.
     QString path() const { return m_path; }
     QString connectionName() const { return m_connectionName; }
+    /// This object's own connection; use it only on the thread that opened the Database.
     QSqlDatabase connection() const;
+    /// The schema version after open()'s migrations.
     int schemaVersion() const { return m_schemaVersion; }
     /// Number of migrations open() applied (0 for a database that was already current).
     int migrationsApplied() const { return m_migrationsApplied; }

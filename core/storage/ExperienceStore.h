@@ -61,6 +61,7 @@ public:
 
     /// The assembly with @p id and its moves, as stored.
     calibration::Expected<learning::AssemblyRecord> assembly(std::int64_t id);
+    /// Stored assemblies, failed ones included.
     calibration::Expected<std::int64_t> assemblyCount();
 
     /// Writes the stored examples as ExperienceCsv.

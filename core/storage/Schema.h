@@ -13,7 +13,9 @@ namespace sc::core::storage {
 class Schema
 {
 public:
+    /// Every migration, in version order; built once, lives for the program.
     static const std::vector<Migration> &migrations();
+    /// The version of the last migration: what Database::open() migrates to by default.
     static int latestVersion();
 };
 

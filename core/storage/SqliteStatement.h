@@ -36,8 +36,11 @@ public:
     SqliteStatement(const SqliteStatement &) = delete;
     SqliteStatement &operator=(const SqliteStatement &) = delete;
 
+    /// Binds position @p index (from 0). The bind functions do not check SQLite's result: an index
+    /// out of range is ignored silently.
     void bindInteger(int index, std::int64_t value);
     void bindReal(int index, double value);
+    /// Binds @p value as UTF-8 (SQLite keeps its own copy).
     void bindText(int index, const QString &value);
     void bindNull(int index);
     /// The number of positions the statement has.
