@@ -59,9 +59,13 @@ public Q_SLOTS:
     void setAccountPassword(const QString &name, const QString &password);
 
 Q_SIGNALS:
+    /// After a login, logout, idle logout, startup, or access control switching on or off.
     void sessionChanged(const sc::core::access::Session &session);
+    /// The same message for an unknown name and a wrong password; a locked account says until when.
     void loginFailed(const QString &message);
+    /// The answer to refreshAccounts() and to every account change but a password change.
     void accountsListed(const QList<sc::core::access::Account> &accounts, bool accessControlOff);
+    /// The result of an account change, or why the accounts could not be read.
     void operationFinished(bool ok, const QString &message);
 
     // To the worker (queued).

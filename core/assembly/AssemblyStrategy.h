@@ -21,7 +21,7 @@ class AssemblyStrategy
 public:
     virtual ~AssemblyStrategy() = default;
 
-    /// "learned" or "fixed".
+    /// "learned", "induction" (LearnedStrategy without examples) or "fixed".
     virtual QString name() const = 0;
     /// @brief A new assembly (part @p ordinal of the campaign) begins.
     virtual void beginAssembly(int ordinal) = 0;

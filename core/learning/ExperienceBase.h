@@ -69,6 +69,7 @@ public:
     std::size_t sequenceCount() const { return m_sequences.size(); }
     /// Steps over all sequences (a state in several sequences counts each time).
     std::size_t stepCount() const { return m_steps; }
+    /// No example stored yet: LearnedStrategy then makes a random start move (§6.5).
     bool isEmpty() const { return m_sequences.empty(); }
     /// The id addSequence() gives when it is not given one: one above the largest id so far.
     std::uint32_t nextSequenceId() const { return m_nextId; }

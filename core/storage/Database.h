@@ -54,6 +54,7 @@ public:
 
     /// The absolute path of the file.
     QString path() const { return m_path; }
+    /// Unique to this object: the name QSqlDatabase::database() knows its connection by.
     QString connectionName() const { return m_connectionName; }
     /// This object's own connection; use it only on the thread that opened the Database.
     QSqlDatabase connection() const;
