@@ -38,7 +38,7 @@ struct WhatIfResult
     WhatIfCurve candidate;
     WhatIfCurve active;
 
-    /// @brief Both curves; the seed as a string (a 64-bit value does not fit a JSON number).
+    /// @brief Both curves; the seed as a string (a JSON number, a double, cannot hold every 64-bit seed).
     QJsonObject toJson() const;
 };
 
