@@ -89,8 +89,6 @@ public:
     static QString abortEmergencyStop() { return QStringLiteral("emergency stop"); }
     /// A robot or sensor command failed; the link's message follows after ": ".
     static QString abortLink() { return QStringLiteral("link failure"); }
-    /// Not produced by run() at present: a bottom passed without its force aborts as abortDislocated().
-    static QString abortBottomMissing() { return QStringLiteral("bottom not found"); }
 
 private:
     learning::AssemblyRecord runPhases(AssemblyStrategy &strategy, int ordinal);

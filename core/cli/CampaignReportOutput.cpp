@@ -56,7 +56,8 @@ void CampaignReportOutput::write(const assembly::Campaign::Report &report, const
         if (!r.success)
             ++reasons[r.abortReason];
     }
-    oracle /= static_cast<double>(report.assemblies.size());
+    if (!report.assemblies.empty()) // no assemblies, no mean (rather than "nan")
+        oracle /= static_cast<double>(report.assemblies.size());
     const auto fmt = [](const std::optional<double> &v) {
         return v ? QString::number(*v, 'f', 3) : QStringLiteral("—");
     };

@@ -49,24 +49,25 @@ SqliteStatement::~SqliteStatement()
 
 void SqliteStatement::bindInteger(int index, std::int64_t value)
 {
-    sqlite3_bind_int64(m_statement, index + 1, value);
+    checkBind(index, sqlite3_bind_int64(m_statement, index + 1, value));
 }
 
 void SqliteStatement::bindReal(int index, double value)
 {
-    sqlite3_bind_double(m_statement, index + 1, value);
+    checkBind(index, sqlite3_bind_double(m_statement, index + 1, value));
 }
 
 void SqliteStatement::bindText(int index, const QString &value)
 {
     const QByteArray utf8 = value.toUtf8();
-    sqlite3_bind_text(m_statement, index + 1, utf8.constData(), static_cast<int>(utf8.size()),
-                      SQLITE_TRANSIENT);
+    checkBind(index,
+              sqlite3_bind_text(m_statement, index + 1, utf8.constData(), static_cast<int>(utf8.size()),
+                                SQLITE_TRANSIENT));
 }
 
 void SqliteStatement::bindNull(int index)
 {
-    sqlite3_bind_null(m_statement, index + 1);
+    checkBind(index, sqlite3_bind_null(m_statement, index + 1));
 }
 
 int SqliteStatement::parameterCount() const
@@ -80,8 +81,32 @@ void SqliteStatement::fail()
     m_error = QString::fromUtf8(sqlite3_errmsg(m_db));
 }
 
+void SqliteStatement::checkBind(int index, int rc)
+{
+    // Kept until the statement runs, so that a wrong position fails the row it belongs to
+    // instead of writing the row with that value missing (NULL) or left from the last row.
+    if (rc != SQLITE_OK && !m_bindError)
+        m_bindError = QStringLiteral("binding position %1 of %2: %3")
+                          .arg(index)
+                          .arg(sqlite3_bind_parameter_count(m_statement))
+                          .arg(QString::fromUtf8(sqlite3_errstr(rc)));
+}
+
+bool SqliteStatement::bindFailed()
+{
+    if (!m_bindError)
+        return false;
+    m_error = *m_bindError;
+    m_bindError.reset();
+    sqlite3_reset(m_statement);
+    sqlite3_clear_bindings(m_statement);
+    return true;
+}
+
 bool SqliteStatement::exec()
 {
+    if (bindFailed())
+        return false;
     int rc = sqlite3_step(m_statement);
     while (rc == SQLITE_ROW) // an INSERT … RETURNING, or a query run for its effect
         rc = sqlite3_step(m_statement);
@@ -95,6 +120,8 @@ bool SqliteStatement::exec()
 
 std::optional<std::int64_t> SqliteStatement::queryInteger()
 {
+    if (bindFailed())
+        return std::nullopt;
     const int rc = sqlite3_step(m_statement);
     std::optional<std::int64_t> value;
     if (rc == SQLITE_ROW)

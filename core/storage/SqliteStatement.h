@@ -36,8 +36,8 @@ public:
     SqliteStatement(const SqliteStatement &) = delete;
     SqliteStatement &operator=(const SqliteStatement &) = delete;
 
-    /// Binds position @p index (from 0). The bind functions do not check SQLite's result: an index
-    /// out of range is ignored silently.
+    /// Binds position @p index (from 0). A bind SQLite refuses (an index out of range, say) fails
+    /// the next exec() or queryInteger(), which then runs nothing.
     void bindInteger(int index, std::int64_t value);
     void bindReal(int index, double value);
     /// Binds @p value as UTF-8 (SQLite keeps its own copy).
@@ -56,10 +56,14 @@ public:
 private:
     SqliteStatement(sqlite3 *db, sqlite3_stmt *statement);
     void fail();
+    void checkBind(int index, int rc);
+    /// A refused bind since the last run: takes its message into error() and resets the statement.
+    bool bindFailed();
 
     sqlite3 *m_db;
     sqlite3_stmt *m_statement;
     QString m_error;
+    std::optional<QString> m_bindError; ///< the first refused bind since the last run
 };
 
 } // namespace sc::core::storage

@@ -132,6 +132,57 @@ private Q_SLOTS:
         QCOMPARE(scalar(QStringLiteral("SELECT SUM(i) FROM t")).toInt(), 15);
     }
 
+    void aRefusedBindFailsItsRun_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<int>("index");
+        QTest::newRow("integer past the end") << 0 << 2;
+        QTest::newRow("real before the start") << 1 << -1;
+        QTest::newRow("text past the end") << 2 << 5;
+        QTest::newRow("null past the end") << 3 << 2;
+    }
+    void aRefusedBindFailsItsRun()
+    {
+        // Two positions; a bind to a third would otherwise vanish and the row be written without it.
+        QFETCH(int, kind);
+        QFETCH(int, index);
+        auto s = SqliteStatement::prepare(SqliteStatement::handleOf(m_db),
+                                          QStringLiteral("INSERT INTO t (i, s) VALUES (?, ?)"));
+        QVERIFY(s.hasValue());
+        (*s)->bindInteger(0, 1);
+        (*s)->bindText(1, QStringLiteral("kept"));
+        switch (kind) {
+        case 0:
+            (*s)->bindInteger(index, 9);
+            break;
+        case 1:
+            (*s)->bindReal(index, 9.0);
+            break;
+        case 2:
+            (*s)->bindText(index, QStringLiteral("lost"));
+            break;
+        default:
+            (*s)->bindNull(index);
+            break;
+        }
+        QVERIFY(!(*s)->exec());
+        QVERIFY2((*s)->error().contains(QStringLiteral("binding position %1 of 2").arg(index)),
+                 qPrintable((*s)->error()));
+        QCOMPARE(scalar(QStringLiteral("SELECT COUNT(*) FROM t")).toInt(), 0);
+        // The refusal is spent with that run: the next one binds afresh.
+        (*s)->bindInteger(0, 2);
+        (*s)->bindText(1, QStringLiteral("next"));
+        QVERIFY2((*s)->exec(), qPrintable((*s)->error()));
+        QCOMPARE(scalar(QStringLiteral("SELECT s FROM t")).toString(), QStringLiteral("next"));
+        // A query fails the same way.
+        auto q = SqliteStatement::prepare(SqliteStatement::handleOf(m_db),
+                                          QStringLiteral("SELECT COUNT(*) FROM t WHERE i = ?"));
+        QVERIFY(q.hasValue());
+        (*q)->bindInteger(3, 2);
+        QVERIFY(!(*q)->queryInteger());
+        QVERIFY((*q)->error().contains(QStringLiteral("binding position 3 of 1")));
+    }
+
     void joinsTheConnectionsTransaction()
     {
         auto s = SqliteStatement::prepare(SqliteStatement::handleOf(m_db),
