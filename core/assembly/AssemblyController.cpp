@@ -26,10 +26,10 @@ constexpr double kCockingCapacityNm = learning::PcdCapacity::kCockingNm;
 // Torsion: the PCD's 5° range (Table IV) on its torsion spring (PcdProfile's estimate,
 // 34 lb·in/rad): 0.335 N·m. The approach stops at 60 % of it, and a move down from a wound
 // spring counts as dislocating it when the load then drops (kTorsionLimitNm).
-constexpr double kTorsionRangeNm
-    = 0.9 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
-constexpr double kTorsionLimitNm
-    = 0.6 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
+constexpr double kTorsionRangeNm = 0.9 * 34.0 * calibration::units::kNewtonPerLbf
+    * calibration::units::kMetrePerInch * calibration::units::deg(5.0);
+constexpr double kTorsionLimitNm = 0.6 * 34.0 * calibration::units::kNewtonPerLbf
+    * calibration::units::kMetrePerInch * calibration::units::deg(5.0);
 // A shaft whose tip is less than this past the approach's end depth has not entered the hole.
 constexpr double kEntryMarginM = 0.5e-3;
 // A guarded insertion that winds the spring stops at 70 % of its range (3.5°): a guard step
@@ -37,11 +37,11 @@ constexpr double kEntryMarginM = 0.5e-3;
 // past the 5° range. At 60 % most pushes on the chamfers stopped before they meshed: over seeds
 // 1-48 (assemblies 20-199) 3.43 moves an assembly at 60 %, 3.37 at 70 % and at 80 % alike,
 // with as many aborts in three 39,000-assembly campaigns (14 and 14).
-constexpr double kWindingStopNm
-    = 0.7 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
+constexpr double kWindingStopNm = 0.7 * 34.0 * calibration::units::kNewtonPerLbf
+    * calibration::units::kMetrePerInch * calibration::units::deg(5.0);
 // A rise of a tenth of the range during one guarded insertion is the teeth winding the spring.
-constexpr double kTorsionRiseNm
-    = 0.1 * 34.0 * 4.4482216152605 * 0.0254 * (5.0 * 3.14159265358979323846 / 180.0);
+constexpr double kTorsionRiseNm = 0.1 * 34.0 * calibration::units::kNewtonPerLbf
+    * calibration::units::kMetrePerInch * calibration::units::deg(5.0);
 
 } // namespace
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "calibration/Units.h"
 #include "core/cell/Pose.h"
 #include "core/sim/SimulatedCell.h"
 
@@ -21,7 +22,7 @@ struct AssemblyGeometry
     /// wind the PCD's torsion spring past its range between two readings.
     double insertGuardStepM = 0.2e-3;
     /// PCD axial stiffness, N/m: 84 lb/in (Table IV). Tells depth gained from compression taken.
-    double pcdAxialStiffness = 84.0 * 4.4482216152605 / 0.0254;
+    double pcdAxialStiffness = 84.0 * calibration::units::kNewtonPerLbf / calibration::units::kMetrePerInch;
     /// A splined pair: the phase has to be found (a plain shaft turns for nothing).
     bool splined = true;
     /// Tip depth of the hole's tooth ends: the bottom of its entry chamfer (0.5 mm × 45°, our

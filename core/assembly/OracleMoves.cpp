@@ -1,4 +1,5 @@
 #include "core/assembly/OracleMoves.h"
+#include "calibration/Units.h"
 
 #include "core/assembly/AssemblyGeometry.h"
 #include "core/learning/Move.h"
@@ -138,7 +139,7 @@ double OracleMoves::measurePhaseCapture(sim::SimulatedCell &cell, const Assembly
             in = out;
             out = std::min(1.5 * out, halfPitch);
         }
-        while (out - in > 1e-3 * std::numbers::pi / 180.0) {
+        while (out - in > calibration::units::deg(1e-3)) {
             const double mid = 0.5 * (in + out);
             (meshes(sign * mid) ? in : out) = mid;
         }

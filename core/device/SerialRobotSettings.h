@@ -1,5 +1,6 @@
 #pragma once
 
+#include "calibration/Units.h"
 #include "core/cell/Pose.h"
 #include "core/device/SerialSettings.h"
 
@@ -16,9 +17,9 @@ struct SerialRobotSettings
 {
     SerialSettings serial; ///< default 9600 baud, 1 s answer timeout
     /// Position tolerance of "target reached": the ±0.003 in accuracy of Table XII.
-    double positionToleranceM = 0.003 * 0.0254;
+    double positionToleranceM = 0.003 * calibration::units::kMetrePerInch;
     /// Angle tolerance; Table XII gives none for joint 4, 0.05° is ten times the sim's resolution.
-    double angleToleranceRad = 0.05 * 3.14159265358979323846 / 180.0;
+    double angleToleranceRad = calibration::units::deg(0.05);
     int moveTimeoutMs = 15000; ///< a move round trip takes about 1 s (§7.3.10); 15 s is a stuck robot
     int pollIntervalMs = 10; ///< pause between `where` polls while a move runs
     /// Where `home` ends; unset: home is done when `where` reports the same pose homeSettlePolls times.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "calibration/Units.h"
+
 namespace sc::core::learning {
 
 /**
@@ -9,8 +11,8 @@ namespace sc::core::learning {
  */
 struct PcdCapacity
 {
-    static constexpr double kLbfN = 4.4482216152605;
-    static constexpr double kInM = 0.0254;
+    static constexpr double kLbfN = calibration::units::kNewtonPerLbf;
+    static constexpr double kInM = calibration::units::kMetrePerInch;
     static constexpr double kCompressionN = 84.0 * kLbfN; ///< 84 lb
     static constexpr double kTensionN = 56.0 * kLbfN; ///< 56 lb
     static constexpr double kLateralN = 4.0 * kLbfN; ///< 4 lb

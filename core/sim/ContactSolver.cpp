@@ -1,4 +1,5 @@
 #include "core/sim/ContactSolver.h"
+#include "calibration/Units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@ namespace sc::core::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = calibration::units::kPi;
 
 struct V2
 {

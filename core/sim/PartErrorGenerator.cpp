@@ -1,4 +1,5 @@
 #include "core/sim/PartErrorGenerator.h"
+#include "calibration/Units.h"
 
 #include "core/sim/SimRandom.h"
 
@@ -39,7 +40,7 @@ Expected<PartErrorGenerator> PartErrorGenerator::create(const Profile &profile)
     if (profile.lateralM > 0.02)
         return calibration::makeError(QStringLiteral("must be at most 20 mm"), {}, 0,
                                       QStringLiteral("lateral_spread"));
-    if (profile.phaseRad > 3.14159265358979323846)
+    if (profile.phaseRad > calibration::units::kPi)
         return calibration::makeError(QStringLiteral("must be at most 180°"), {}, 0,
                                       QStringLiteral("phase_spread"));
     if (profile.tiltRad > 0.1)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/Expected.h"
+#include "calibration/Units.h"
 #include "core/sim/PartErrors.h"
 
 #include <QString>
@@ -31,7 +32,7 @@ public:
         Distribution lateral = Distribution::Gaussian;
         double lateralM = 0.5e-3; ///< σ (Gaussian) or half-width (uniform), per axis
         Distribution phase = Distribution::Uniform;
-        double phaseRad = 10.0 * 3.14159265358979323846 / 180.0; ///< σ or half-width
+        double phaseRad = calibration::units::deg(10.0); ///< σ or half-width
         Distribution tilt = Distribution::None;
         double tiltRad = 0.0; ///< σ or half-width, per axis
     };

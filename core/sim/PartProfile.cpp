@@ -1,4 +1,5 @@
 #include "core/sim/PartProfile.h"
+#include "calibration/Units.h"
 
 #include <cmath>
 
@@ -36,7 +37,7 @@ PartProfile PartProfile::plain()
 
 double PartProfile::splinePitchRad() const
 {
-    return splineCount > 0 ? 2.0 * 3.14159265358979323846 / splineCount : 0.0;
+    return splineCount > 0 ? 2.0 * calibration::units::kPi / splineCount : 0.0;
 }
 
 Expected<void> PartProfile::validate() const
@@ -52,8 +53,8 @@ Expected<void> PartProfile::validate() const
     if (!positive(holeChamferWidthM) || holeChamferWidthM >= 0.4 * shaftDiameterM)
         return fieldError("hole_chamfer_width",
                           QStringLiteral("must be positive and below 40% of the diameter"));
-    const double lo = 5.0 * 3.14159265358979323846 / 180.0;
-    const double hi = 85.0 * 3.14159265358979323846 / 180.0;
+    const double lo = calibration::units::deg(5.0);
+    const double hi = calibration::units::deg(85.0);
     if (!(shaftChamferAngleRad >= lo && shaftChamferAngleRad <= hi))
         return fieldError("shaft_chamfer_angle", QStringLiteral("must lie between 5° and 85°"));
     if (!(holeChamferAngleRad >= lo && holeChamferAngleRad <= hi))

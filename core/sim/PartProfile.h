@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/Expected.h"
+#include "calibration/Units.h"
 
 #include <QString>
 
@@ -29,8 +30,8 @@ struct PartProfile
     Kind kind = Kind::Spline;
     QString name = QStringLiteral("SAE 6B 7/8 in spline, fit B");
 
-    double shaftDiameterM
-        = 0.875 * 0.0254; ///< major diameter D of the shaft (spline) or its diameter (plain)
+    double shaftDiameterM = 0.875 * calibration::units::kMetrePerInch; ///< major diameter D of the shaft
+                                                                       ///< (spline) or its diameter (plain)
     double diametralClearanceM
         = 0.05e-3; ///< hole minus shaft, on the diameter and on the tooth width, §7.3.1
     double shaftChamferWidthM = 0.5e-3; ///< radial width of the shaft end chamfer (assumption)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/Expected.h"
+#include "calibration/Units.h"
 
 namespace sc::core::sim {
 
@@ -20,20 +21,25 @@ using calibration::Expected;
  */
 struct PcdProfile
 {
-    double lateralStiffnessNPerM = 42.0 * 4.4482216152605 / 0.0254; ///< 42 lb/in
-    double cockingStiffnessNmPerRad = 1280.0 * 4.4482216152605 * 0.0254; ///< 1280 lb·in/rad
-    double axialStiffnessNPerM = 84.0 * 4.4482216152605 / 0.0254; ///< 84 lb/in (App. C2)
-    double torsionStiffnessNmPerRad = 34.0 * 4.4482216152605 * 0.0254; ///< estimate, see above
+    double lateralStiffnessNPerM
+        = 42.0 * calibration::units::kNewtonPerLbf / calibration::units::kMetrePerInch; ///< 42 lb/in
+    double cockingStiffnessNmPerRad
+        = 1280.0 * calibration::units::kNewtonPerLbf * calibration::units::kMetrePerInch; ///< 1280 lb·in/rad
+    double axialStiffnessNPerM = 84.0 * calibration::units::kNewtonPerLbf
+        / calibration::units::kMetrePerInch; ///< 84 lb/in (App. C2)
+    double torsionStiffnessNmPerRad = 34.0 * calibration::units::kNewtonPerLbf
+        * calibration::units::kMetrePerInch; ///< estimate, see above
 
-    double lateralRangeM = 0.1 * 0.0254; ///< 0.1 in
-    double cockingRangeRad = 2.0 * 3.14159265358979323846 / 180.0; ///< 2°
-    double torsionRangeRad = 5.0 * 3.14159265358979323846 / 180.0; ///< 5°
+    double lateralRangeM = 0.1 * calibration::units::kMetrePerInch; ///< 0.1 in
+    double cockingRangeRad = calibration::units::deg(2.0); ///< 2°
+    double torsionRangeRad = calibration::units::deg(5.0); ///< 5°
     double axialRangeM = 2.5e-3; ///< float clearance, App. C1
 
-    double compressionCapacityN = 84.0 * 4.4482216152605; ///< 84 lb
-    double tensionCapacityN = 56.0 * 4.4482216152605; ///< 56 lb
-    double lateralCapacityN = 4.0 * 4.4482216152605; ///< 4 lb
-    double cockingCapacityNm = 18.0 * 4.4482216152605 * 0.0254; ///< 18 lb·in
+    double compressionCapacityN = 84.0 * calibration::units::kNewtonPerLbf; ///< 84 lb
+    double tensionCapacityN = 56.0 * calibration::units::kNewtonPerLbf; ///< 56 lb
+    double lateralCapacityN = 4.0 * calibration::units::kNewtonPerLbf; ///< 4 lb
+    double cockingCapacityNm
+        = 18.0 * calibration::units::kNewtonPerLbf * calibration::units::kMetrePerInch; ///< 18 lb·in
 
     /// Stiffness of the hard stops beyond the ranges, as a multiple of the spring stiffness.
     double hardStopFactor = 200.0;

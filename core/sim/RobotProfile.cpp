@@ -1,4 +1,5 @@
 #include "core/sim/RobotProfile.h"
+#include "calibration/Units.h"
 
 #include <cmath>
 
@@ -66,8 +67,8 @@ Expected<void> RobotProfile::checkLimits(const cell::Pose &p) const
     if (std::abs(p.theta) > thetaLimitRad)
         return fieldError("theta",
                           QStringLiteral("θ %1° is outside the joint-4 range ±%2°")
-                              .arg(p.theta * 180.0 / 3.14159265358979323846, 0, 'f', 1)
-                              .arg(thetaLimitRad * 180.0 / 3.14159265358979323846, 0, 'f', 0));
+                              .arg(calibration::units::toDeg(p.theta), 0, 'f', 1)
+                              .arg(calibration::units::toDeg(thetaLimitRad), 0, 'f', 0));
     return {};
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "calibration/Expected.h"
+#include "calibration/Units.h"
 #include "core/cell/Pose.h"
 
 namespace sc::core::sim {
@@ -26,17 +27,17 @@ using calibration::Expected;
  */
 struct RobotProfile
 {
-    double resolutionM = 0.00036 * 0.0254;
-    double repeatabilityM = 0.001 * 0.0254;
-    double accuracyM = 0.003 * 0.0254;
-    double thetaResolutionRad = 0.005 * 3.14159265358979323846 / 180.0;
-    double thetaRepeatabilityRad = 0.01 * 3.14159265358979323846 / 180.0;
+    double resolutionM = 0.00036 * calibration::units::kMetrePerInch;
+    double repeatabilityM = 0.001 * calibration::units::kMetrePerInch;
+    double accuracyM = 0.003 * calibration::units::kMetrePerInch;
+    double thetaResolutionRad = calibration::units::deg(0.005);
+    double thetaRepeatabilityRad = calibration::units::deg(0.01);
 
-    double minReachM = 9.8 * 0.0254;
-    double maxReachM = 21.5 * 0.0254;
+    double minReachM = 9.8 * calibration::units::kMetrePerInch;
+    double maxReachM = 21.5 * calibration::units::kMetrePerInch;
     double zMinM = -0.060;
-    double zStrokeM = 8.0 * 0.0254;
-    double thetaLimitRad = 277.0 * 3.14159265358979323846 / 180.0;
+    double zStrokeM = 8.0 * calibration::units::kMetrePerInch;
+    double thetaLimitRad = calibration::units::deg(277.0);
 
     double holeX = 0.400; ///< nominal hole axis in the base frame, m
     double holeY = 0.000;
