@@ -1,5 +1,6 @@
 #include "ui/ConnectionPanel.h"
 
+#include "calibration/Units.h"
 #include "core/device/DaqProtocol.h"
 #include "core/device/PortEnumerator.h"
 #include "core/session/CellSession.h"
@@ -293,10 +294,10 @@ void ConnectionPanel::connectCell()
     });
     connect(cell, &core::session::CellSession::poseChanged, this, [this](const core::cell::Pose &p) {
         m_pose->setText(tr("pose: X %1 mm, Y %2 mm, Z %3 mm, θ %4°")
-                            .arg(p.x * 1e3, 0, 'f', 3)
-                            .arg(p.y * 1e3, 0, 'f', 3)
-                            .arg(p.z * 1e3, 0, 'f', 3)
-                            .arg(p.theta * 180.0 / std::numbers::pi, 0, 'f', 2));
+                            .arg(calibration::units::toMm(p.x), 0, 'f', 3)
+                            .arg(calibration::units::toMm(p.y), 0, 'f', 3)
+                            .arg(calibration::units::toMm(p.z), 0, 'f', 3)
+                            .arg(calibration::units::toDeg(p.theta), 0, 'f', 2));
     });
 }
 
