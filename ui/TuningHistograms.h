@@ -7,6 +7,8 @@
 #include <array>
 #include <vector>
 
+class QLabel;
+
 namespace sc::ui::plots {
 class PlotWidget;
 }
@@ -14,9 +16,10 @@ class PlotWidget;
 namespace sc::ui {
 
 /**
- * @brief Six histograms (Fx … Mz) of recorded readings with a profile's region edges drawn on
- * them as vertical lines at ±edge (issue 7). The plots are named `histogram_Fx` … `histogram_Mz`;
- * the edge lines `edge_<axis>_<neg|pos>_<k>`.
+ * @brief Six histograms (Fx … Mz) of recorded readings with a profile's region edges drawn under
+ * them as thin vertical lines at ±edge (issue 7). The plots are named `histogram_Fx` …
+ * `histogram_Mz`, the edge lines `edge_<axis>_<neg|pos>_<k>`; one caption above them
+ * (`histogramCaption`) says what the bars count and which edge colour is which side.
  */
 class TuningHistograms : public QWidget
 {
@@ -37,7 +40,9 @@ public:
 
 private:
     void redraw(std::size_t axis);
+    void updateCaption();
 
+    QLabel *m_caption = nullptr;
     std::array<plots::PlotWidget *, core::learning::kAxes> m_plots {};
     std::array<std::vector<double>, core::learning::kAxes> m_readings;
     std::array<core::learning::AxisEdges, core::learning::kAxes> m_edges;

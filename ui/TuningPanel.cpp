@@ -49,6 +49,11 @@ namespace profiles = core::profiles;
 
 constexpr double kMinFontPoints = 10.0;
 constexpr int kFormSlackPx = 4; ///< the style may draw the form a little wider once shown
+// Of the height beside the form: the histograms, the result tabs below them.
+constexpr int kHistogramShare = 7;
+constexpr int kResultsShare = 3;
+// The tab frame is margin enough round a tab's contents; the height goes to the histograms.
+constexpr QMargins kTabMargins(4, 4, 4, 4);
 
 QString optional(const std::optional<double> &v)
 {
@@ -176,7 +181,7 @@ void TuningPanel::buildUi()
     tools->addWidget(m_proposeButton);
     tools->addWidget(m_proposeK);
     tools->addWidget(m_diffButton);
-    tools->addStretch(1);
+    tools->addSpacing(12);
 
     m_activeLabel = new QLabel(this);
     m_activeLabel->setObjectName(QStringLiteral("activeLabel"));
@@ -189,10 +194,12 @@ void TuningPanel::buildUi()
     m_errorLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_errorLabel->setStyleSheet(QStringLiteral("QLabel { color: #b00000; font-weight: bold; }"));
     m_errorLabel->hide();
+    // What the session may do goes beside the tools, where the row has room for it in two lines:
+    // in a third of the width it took three lines of height from the histograms.
+    tools->addWidget(m_accessLabel, 1);
     auto *status = new QHBoxLayout;
     status->addWidget(m_activeLabel);
     status->addStretch(1);
-    status->addWidget(m_accessLabel);
 
     m_form = new TuningProfileForm(this);
     connect(m_form, &TuningProfileForm::edited, this, &TuningPanel::onEdited);
@@ -215,6 +222,7 @@ void TuningPanel::buildUi()
     m_validationList->setObjectName(QStringLiteral("validationList"));
     auto *validation = new QWidget(this);
     auto *vl = new QVBoxLayout(validation);
+    vl->setContentsMargins(kTabMargins);
     vl->addWidget(m_validationSummary);
     vl->addWidget(m_validationList);
 
@@ -228,6 +236,7 @@ void TuningPanel::buildUi()
     m_replayTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     auto *replay = new QWidget(this);
     auto *rl = new QVBoxLayout(replay);
+    rl->setContentsMargins(kTabMargins);
     rl->addWidget(m_replaySummary);
     rl->addWidget(m_replayTable);
 
@@ -245,6 +254,7 @@ void TuningPanel::buildUi()
     m_diffTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     auto *diff = new QWidget(this);
     auto *dl = new QVBoxLayout(diff);
+    dl->setContentsMargins(kTabMargins);
     dl->addWidget(m_diffSummary);
     dl->addWidget(m_diffTable);
 
@@ -274,6 +284,7 @@ void TuningPanel::buildUi()
     m_whatIfPlot->addSeries(tr("Active profile"), plots::SeriesStyle::Line);
     auto *whatIf = new QWidget(this);
     auto *wl = new QVBoxLayout(whatIf);
+    wl->setContentsMargins(kTabMargins);
     auto *wr = new QHBoxLayout;
     wr->addWidget(m_whatIfButton);
     wr->addWidget(m_whatIfAssemblies);
@@ -291,11 +302,15 @@ void TuningPanel::buildUi()
     m_results->addTab(diff, tr("Diff"));
     m_results->addTab(whatIf, tr("What-if"));
 
+    // The histograms are what the edges are tuned against: most of the height is theirs. The
+    // results show their summary and first rows, and scroll.
     auto *right = new QSplitter(Qt::Vertical, this);
+    right->setObjectName(QStringLiteral("histogramSplitter"));
     right->addWidget(m_histograms);
     right->addWidget(m_results);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 2);
+    right->setStretchFactor(0, kHistogramShare);
+    right->setStretchFactor(1, kResultsShare);
+    right->setSizes({kHistogramShare * 100, kResultsShare * 100});
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(scroll);
     split->addWidget(right);

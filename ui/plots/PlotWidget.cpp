@@ -7,6 +7,11 @@
 #include <QChartView>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontMetricsF>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
@@ -47,11 +52,14 @@ constexpr int kMinViewWidth = 160;
 constexpr int kMinViewHeight = 120;
 // Before the chart has been laid out its plot area is empty; decimate for a typical width.
 constexpr int kFallbackColumns = 640;
+// Enough steps to get from any interval asked for to one tick over the whole plot.
+constexpr int kMaxTickWidenings = 24;
 
 struct SeriesEntry
 {
     SeriesStyle style = SeriesStyle::Line;
     QColor colour;
+    bool inLegend = true;
     QXYSeries *xy = nullptr; // Line, Scatter, Outlier
     // Line: the pieces after the first of a series with gaps, created when first needed and
     // kept (cleared) so that a live plot does not create series at every update.
@@ -70,6 +78,13 @@ struct ReferenceLine
     Qt::Orientation orientation = Qt::Horizontal;
     double value = 0.0;
     QLineSeries *series = nullptr;
+};
+
+/// Ticks at multiples of an interval (setTickInterval), widened to keep their labels apart.
+struct DynamicTicks
+{
+    double asked = 0.0; // 0: the axis has fixed ticks
+    double minGapPx = 0.0;
 };
 
 struct Bounds
@@ -184,6 +199,10 @@ struct PlotWidget::Private
     int nextColour = 0;
     int lastColumns = 0;
     double lineWidth = kLineWidth;
+    bool barsOverReferenceLines = false;
+    QMarginsF defaultPadding; // the chart layout's own, restored by setCompact(false)
+    DynamicTicks xTicks;
+    DynamicTicks yTicks;
 
     void attach(QAbstractSeries *s)
     {
@@ -230,6 +249,11 @@ PlotWidget::PlotWidget(const QString &objectName, QWidget *parent)
     d->chart->setBackgroundRoundness(0);
     d->chart->setMargins(QMargins(4, 4, 4, 4));
     d->chart->legend()->setAlignment(Qt::AlignBottom);
+    {
+        qreal l = 0, t = 0, r = 0, b = 0;
+        d->chart->layout()->getContentsMargins(&l, &t, &r, &b);
+        d->defaultPadding = QMarginsF(l, t, r, b);
+    }
 
     QFont base = font();
     if (base.pointSizeF() < kMinPointSize)
@@ -265,6 +289,7 @@ PlotWidget::PlotWidget(const QString &objectName, QWidget *parent)
 
     // The decimation width follows the plot area, which the chart lays out after a resize.
     connect(d->chart, &QChart::plotAreaChanged, this, [this](const QRectF &) {
+        updateDynamicTicks(); // how many labels fit depends on the size too
         if (plotColumns() != d->lastColumns)
             refreshAllDisplayed();
     });
@@ -425,6 +450,57 @@ void PlotWidget::setTickInterval(Qt::Orientation axis, double interval)
     a->setTickAnchor(0.0);
     a->setTickInterval(interval);
     a->setLabelFormat(labelFormatFor(interval));
+    (axis == Qt::Horizontal ? d->xTicks : d->yTicks).asked = interval;
+    updateDynamicTicks();
+}
+
+void PlotWidget::setMinTickLabelGap(Qt::Orientation axis, double px)
+{
+    (axis == Qt::Horizontal ? d->xTicks : d->yTicks).minGapPx = std::isfinite(px) ? std::max(0.0, px) : 0.0;
+    updateDynamicTicks();
+}
+
+double PlotWidget::tickInterval(Qt::Orientation axis) const
+{
+    const QValueAxis *a = axis == Qt::Horizontal ? d->xAxis : d->yAxis;
+    return a->tickType() == QValueAxis::TicksDynamic ? a->tickInterval() : 0.0;
+}
+
+void PlotWidget::updateDynamicTicks()
+{
+    const QRectF area = d->chart->plotArea();
+    for (auto [axis, ticks, horizontal] :
+         {std::tuple {d->xAxis, &d->xTicks, true}, std::tuple {d->yAxis, &d->yTicks, false}}) {
+        if (!(ticks->asked > 0.0) || axis->tickType() != QValueAxis::TicksDynamic)
+            continue;
+        const double lo = axis->min(), hi = axis->max();
+        const double lengthPx = horizontal ? area.width() : area.height();
+        double step = ticks->asked;
+        // Before the first layout there is no plot area to measure: the interval asked for.
+        if (ticks->minGapPx > 0.0 && lengthPx >= 2.0 && hi > lo) {
+            const QFontMetricsF metrics(axis->labelsFont());
+            const double pxPerUnit = lengthPx / (hi - lo);
+            for (int i = 0; i < kMaxTickWidenings; ++i) {
+                // Neighbours are centred on their ticks: half of each, at most the widest label.
+                double labelPx = metrics.height();
+                if (horizontal) {
+                    const QByteArray format = labelFormatFor(step).toLatin1();
+                    labelPx = 0.0;
+                    for (double k = std::ceil(lo / step - 1e-9); k <= std::floor(hi / step + 1e-9); k += 1.0)
+                        labelPx = std::max(
+                            labelPx,
+                            metrics.horizontalAdvance(QString::asprintf(format.constData(), k * step)));
+                }
+                if (step * pxPerUnit >= labelPx + ticks->minGapPx)
+                    break;
+                step = niceStep(step * (1.0 + 1e-6));
+            }
+        }
+        if (axis->tickInterval() != step) {
+            axis->setTickInterval(step);
+            axis->setLabelFormat(labelFormatFor(step));
+        }
+    }
 }
 
 double PlotWidget::niceStep(double rough)
@@ -462,6 +538,7 @@ void PlotWidget::applyRanges(double x0, double x1, double y0, double y1)
     d->xAxis->setRange(x0, x1);
     d->yAxis->setRange(y0, y1);
     refreshReferenceLines();
+    updateDynamicTicks();
     if (xChanged)
         refreshAllDisplayed(); // decimation depends on the visible x range
     Q_EMIT rangesChanged();
@@ -470,6 +547,80 @@ void PlotWidget::applyRanges(double x0, double x1, double y0, double y1)
 void PlotWidget::setLegendVisible(bool visible)
 {
     d->chart->legend()->setVisible(visible);
+}
+
+QStringList PlotWidget::drawnLegendTexts() const
+{
+    QLegend *legend = d->chart->legend();
+    if (!legend->isVisible() || !d->chart->scene())
+        return {};
+    std::vector<std::pair<QPointF, QString>> found;
+    for (QGraphicsItem *item : d->chart->scene()->items()) {
+        const auto *text = dynamic_cast<const QGraphicsTextItem *>(item);
+        if (text && text->isVisible() && legend->isAncestorOf(text) && !text->toPlainText().isEmpty())
+            found.emplace_back(text->sceneBoundingRect().topLeft(), text->toPlainText());
+    }
+    // Reading order: rows top to bottom, entries left to right.
+    std::sort(found.begin(), found.end(), [](const auto &a, const auto &b) {
+        return std::tuple(std::lround(a.first.y()), a.first.x())
+            < std::tuple(std::lround(b.first.y()), b.first.x());
+    });
+    QStringList out;
+    for (const auto &[pos, text] : found)
+        out << text;
+    return out;
+}
+
+QList<PlotWidget::DrawnLabel> PlotWidget::drawnTickLabels(Qt::Orientation axis) const
+{
+    if (!d->chart->scene())
+        return {};
+    const QRectF area = d->chart->mapRectToScene(d->chart->plotArea());
+    QList<DrawnLabel> out;
+    for (QGraphicsItem *item : d->chart->scene()->items()) {
+        const auto *text = dynamic_cast<const QGraphicsTextItem *>(item);
+        if (!text || !text->isVisible() || d->chart->legend()->isAncestorOf(text))
+            continue;
+        // Tick labels are the numbers beside the plot area; titles are words.
+        bool number = false;
+        text->toPlainText().toDouble(&number);
+        if (!number)
+            continue;
+        const QRectF r = text->sceneBoundingRect();
+        const bool below = r.top() >= area.bottom() - 1.0 && r.center().x() >= area.left() - r.width()
+            && r.center().x() <= area.right() + r.width();
+        const bool left = r.right() <= area.left() + 1.0 && r.center().y() >= area.top() - r.height()
+            && r.center().y() <= area.bottom() + r.height();
+        if (axis == Qt::Horizontal ? !below : !left)
+            continue;
+        const QRect inView = d->view->mapFromScene(r).boundingRect();
+        out << DrawnLabel {text->toPlainText(),
+                           QRectF(d->view->mapTo(this, inView.topLeft()), inView.size())};
+    }
+    std::sort(out.begin(), out.end(), [axis](const DrawnLabel &a, const DrawnLabel &b) {
+        return axis == Qt::Horizontal ? a.rect.center().x() < b.rect.center().x()
+                                      : a.rect.center().y() > b.rect.center().y();
+    });
+    return out;
+}
+
+void PlotWidget::setCompact(bool on)
+{
+    // The chart's own layout pads the background by several pixels on every side by default.
+    const QMarginsF padding = on ? QMarginsF() : d->defaultPadding;
+    d->chart->layout()->setContentsMargins(padding.left(), padding.top(), padding.right(), padding.bottom());
+    d->chart->setMargins(on ? QMargins(2, 2, 2, 2) : QMargins(4, 4, 4, 4));
+}
+
+void PlotWidget::setBarsOverReferenceLines(bool on)
+{
+    d->barsOverReferenceLines = on;
+    raiseDataSeries();
+}
+
+bool PlotWidget::barsOverReferenceLines() const
+{
+    return d->barsOverReferenceLines;
 }
 
 QColor PlotWidget::paletteColour(int index)
@@ -621,9 +772,20 @@ void PlotWidget::setSeriesVisible(const QString &name, bool visible)
     QAbstractSeries *s = d->main(it->second);
     s->setVisible(visible);
     for (QLegendMarker *marker : d->chart->legend()->markers(s))
-        marker->setVisible(visible);
+        marker->setVisible(visible && it->second.inLegend);
     for (QLineSeries *piece : it->second.pieces)
         piece->setVisible(visible);
+}
+
+void PlotWidget::setSeriesInLegend(const QString &name, bool inLegend)
+{
+    auto it = d->series.find(name);
+    if (it == d->series.end())
+        return;
+    it->second.inLegend = inLegend;
+    QAbstractSeries *s = d->main(it->second);
+    for (QLegendMarker *marker : d->chart->legend()->markers(s))
+        marker->setVisible(s->isVisible() && inLegend);
 }
 
 void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points)
@@ -825,15 +987,15 @@ void PlotWidget::raiseDataSeries()
 {
     for (const QString &name : std::as_const(d->order)) {
         SeriesEntry &entry = d->series.at(name);
-        if (entry.style == SeriesStyle::Histogram)
-            continue; // bars are filled: the edges drawn on them must stay on top
+        if (entry.style == SeriesStyle::Histogram && !d->barsOverReferenceLines)
+            continue; // bars are filled: by default the lines drawn on them stay on top
         QAbstractSeries *s = d->main(entry);
         const bool visible = s->isVisible();
         d->chart->removeSeries(s);
         d->attach(s);
         s->setVisible(visible);
         for (QLegendMarker *marker : d->chart->legend()->markers(s)) {
-            marker->setVisible(visible);
+            marker->setVisible(visible && entry.inLegend);
             if (entry.style == SeriesStyle::Outlier) {
                 marker->setPen(QPen(entry.colour, 2.0));
                 marker->setBrush(legendBrushFor(entry.colour));

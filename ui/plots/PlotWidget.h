@@ -8,6 +8,7 @@
 #include <QList>
 #include <QPen>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 
@@ -56,6 +57,12 @@ public:
     /// @brief Ticks every @p interval on @p axis, on multiples of it (0 included), whatever the
     /// range: the range can then end between ticks, and the end labels do not stick out.
     void setTickInterval(Qt::Orientation axis, double interval);
+    /// @brief With ticks set by setTickInterval(), keeps at least @p px between neighbouring tick
+    /// labels: while they would come closer, the interval steps up to the next nice one (from the
+    /// interval asked for, again at every resize). 0 (the default) keeps the interval as asked.
+    void setMinTickLabelGap(Qt::Orientation axis, double px);
+    /// @brief The tick interval in use on @p axis with dynamic ticks (0 with fixed ones).
+    double tickInterval(Qt::Orientation axis) const;
     /// @brief The smallest 1-2-2.5-5 × 10^n step not below @p rough (0 for a non-positive one).
     static double niceStep(double rough);
     /// @brief Whole-number ticks (counts): nice ranges and fits never step below 1 on that axis.
@@ -76,6 +83,26 @@ public:
     void fitRangesToData(double marginFraction = 0.05, bool niceNumbers = true);
 
     void setLegendVisible(bool visible);
+    /// @brief The texts the legend draws, visible entries only, as drawn: an entry that does not
+    /// fit ends in "..." here as on the screen.
+    QStringList drawnLegendTexts() const;
+
+    /// @brief A tick label as the chart draws it.
+    struct DrawnLabel
+    {
+        QString text;
+        QRectF rect; ///< in the widget's coordinates
+    };
+    /// @brief The tick labels of @p axis the chart draws now (the ones it hides for overlapping
+    /// left out), in axis order: left to right, bottom to top.
+    QList<DrawnLabel> drawnTickLabels(Qt::Orientation axis) const;
+    /// @brief Small multiples: no padding round the chart and tight margins, so that a plot a
+    /// third of a panel wide keeps most of its width for the data.
+    void setCompact(bool on);
+    /// @brief Histogram bars are painted over the reference lines (off by default: the lines
+    /// are on top). On, a line is seen where no bar covers it, and never hides a bar.
+    void setBarsOverReferenceLines(bool on);
+    bool barsOverReferenceLines() const;
     /// @brief Antialiased painting of lines and markers (on by default: exports and static
     /// charts). Live plots turn it off: at 30 Hz it is most of the painting's cost.
     void setAntialiased(bool on);
@@ -104,6 +131,9 @@ public:
     QStringList seriesNames() const;
     /// @brief Shows or hides a series (and its legend entry).
     void setSeriesVisible(const QString &name, bool visible);
+    /// @brief Leaves a series out of the legend (or puts it back) while it stays on the plot: for
+    /// a series the plot's title and axes name already, when the legend is short of room.
+    void setSeriesInLegend(const QString &name, bool inLegend);
 
     /// @brief Replaces the points of series @p name (Line, Scatter or Outlier); line series
     /// are decimated to the current plot width. Unknown names are ignored.
@@ -159,6 +189,7 @@ private:
     void applyRanges(double x0, double x1, double y0, double y1);
     void applyNiceRange(Qt::Orientation axis, double min, double max, int maxIntervals);
     void raiseDataSeries();
+    void updateDynamicTicks();
 
     std::unique_ptr<Private> d;
 };

@@ -9,6 +9,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 
 using sc::ui::plots::PlotWidget;
 using sc::ui::plots::SeriesStyle;
@@ -37,6 +39,9 @@ private Q_SLOTS:
     void outlierLegendLooksLikeTheMarker();
     void dataIsDrawnOverReferenceLines();
     void referenceLinesFollowTheLineWidth();
+    void barsCanBePaintedOverReferenceLines();
+    void tickLabelsKeepTheirGap();
+    void drawnLegendShowsWhatIsCut();
 
 private:
     static QList<QPointF> noisyRamp(int count);
@@ -394,6 +399,100 @@ void TestPlotWidget::referenceLinesFollowTheLineWidth()
     plot.setReferenceLine(QStringLiteral("after"), Qt::Horizontal, 2.0);
     QCOMPARE(plot.referenceLineWidth(QStringLiteral("before")), 1.0);
     QCOMPARE(plot.referenceLineWidth(QStringLiteral("after")), 1.0);
+}
+
+void TestPlotWidget::barsCanBePaintedOverReferenceLines()
+{
+    auto barsAfterLines = [](const PlotWidget &plot) {
+        const QStringList order = plot.paintOrder();
+        return order.indexOf(QStringLiteral("bars")) > order.indexOf(QStringLiteral("early"))
+            && order.indexOf(QStringLiteral("bars")) > order.indexOf(QStringLiteral("late"));
+    };
+    PlotWidget lines(QStringLiteral("linesOnTop"));
+    lines.addSeries(QStringLiteral("bars"), SeriesStyle::Histogram);
+    lines.setReferenceLine(QStringLiteral("early"), Qt::Vertical, 1.0);
+    lines.setReferenceLine(QStringLiteral("late"), Qt::Vertical, 2.0);
+    QVERIFY(!lines.barsOverReferenceLines());
+    QVERIFY2(!barsAfterLines(lines), qPrintable(lines.paintOrder().join(QStringLiteral(", "))));
+
+    PlotWidget bars(QStringLiteral("barsOnTop"));
+    bars.setBarsOverReferenceLines(true);
+    bars.addSeries(QStringLiteral("bars"), SeriesStyle::Histogram);
+    bars.setReferenceLine(QStringLiteral("early"), Qt::Vertical, 1.0);
+    QVERIFY(bars.setHistogram(QStringLiteral("bars"), {0.0, 1.0, 2.0}, {3.0, 4.0}).hasValue());
+    bars.setReferenceLine(QStringLiteral("late"), Qt::Vertical, 2.0); // added after the bars
+    QVERIFY2(barsAfterLines(bars), qPrintable(bars.paintOrder().join(QStringLiteral(", "))));
+    QCOMPARE(bars.seriesData(QStringLiteral("bars")).size(), 8); // re-stacking kept the bars
+}
+
+void TestPlotWidget::tickLabelsKeepTheirGap()
+{
+    // Ticks every 0.1 over ±0.575 in 200 px: labels "-0.5" … "0.5" would all but touch.
+    constexpr double kGap = 12.0;
+    auto makePlot = [](const QString &name, double gap) {
+        auto plot = std::make_unique<PlotWidget>(name);
+        plot->setAxisTitles(QStringLiteral("Mx (N·m)"), QString());
+        plot->setXRange(-0.575, 0.575);
+        plot->setYRange(0.0, 300.0);
+        plot->setTickInterval(Qt::Horizontal, 0.1);
+        plot->setMinTickLabelGap(Qt::Horizontal, gap);
+        plot->resize(200, 180);
+        plot->show();
+        return plot;
+    };
+    auto minGap = [](const QList<PlotWidget::DrawnLabel> &labels) {
+        double gap = std::numeric_limits<double>::infinity();
+        for (qsizetype i = 1; i < labels.size(); ++i)
+            gap = std::min(gap, labels[i].rect.left() - labels[i - 1].rect.right());
+        return gap;
+    };
+    auto asked = makePlot(QStringLiteral("asked"), 0.0);
+    auto spaced = makePlot(QStringLiteral("spaced"), kGap);
+    QVERIFY(QTest::qWaitForWindowExposed(spaced.get()));
+    QTRY_VERIFY_WITH_TIMEOUT(spaced->drawnTickLabels(Qt::Horizontal).size() >= 3, 5000);
+    QCOMPARE(asked->tickInterval(Qt::Horizontal), 0.1); // no gap asked: the interval as set
+    QVERIFY(spaced->tickInterval(Qt::Horizontal) > 0.1);
+    const auto labels = spaced->drawnTickLabels(Qt::Horizontal);
+    QStringList texts;
+    for (const auto &l : labels)
+        texts << l.text;
+    // Round ticks, 0 among them, and the labels apart by the gap (the drawn boxes have a margin).
+    QVERIFY2(texts.contains(QStringLiteral("0.0")) || texts.contains(QStringLiteral("0")),
+             qPrintable(texts.join(QLatin1Char(' '))));
+    QVERIFY2(minGap(labels) >= kGap / 2, qPrintable(texts.join(QLatin1Char(' '))));
+    // Wider, the interval steps back down towards the one asked for.
+    const double narrow = spaced->tickInterval(Qt::Horizontal);
+    spaced->resize(1000, 180);
+    QTRY_VERIFY_WITH_TIMEOUT(spaced->tickInterval(Qt::Horizontal) < narrow, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(minGap(spaced->drawnTickLabels(Qt::Horizontal)) >= kGap / 2, 5000);
+}
+
+void TestPlotWidget::drawnLegendShowsWhatIsCut()
+{
+    PlotWidget plot(QStringLiteral("legend"));
+    for (const char *name : {"A rather long series name", "Another long series name", "Third"})
+        plot.addSeries(QString::fromLatin1(name), SeriesStyle::Scatter);
+    plot.setSeriesData(QStringLiteral("Third"), {{0.0, 0.0}, {1.0, 1.0}});
+    plot.resize(180, 200);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QTRY_VERIFY_WITH_TIMEOUT(plot.drawnLegendTexts().join(QString()).contains(QStringLiteral("...")), 5000);
+    plot.resize(900, 300);
+    QTRY_COMPARE_WITH_TIMEOUT(
+        plot.drawnLegendTexts(),
+        QStringList({QStringLiteral("A rather long series name"), QStringLiteral("Another long series name"),
+                     QStringLiteral("Third")}),
+        5000);
+    plot.setSeriesVisible(QStringLiteral("Third"), false);
+    QTRY_COMPARE_WITH_TIMEOUT(plot.drawnLegendTexts().size(), 2, 5000);
+    // Out of the legend, on the plot: showing the series again or re-stacking it (a new
+    // reference line) does not bring the entry back.
+    plot.setSeriesInLegend(QStringLiteral("Another long series name"), false);
+    plot.setSeriesVisible(QStringLiteral("Another long series name"), true);
+    plot.setReferenceLine(QStringLiteral("band"), Qt::Horizontal, 0.5, {}, QStringLiteral("Band"));
+    QTRY_COMPARE_WITH_TIMEOUT(
+        plot.drawnLegendTexts(),
+        QStringList({QStringLiteral("Band"), QStringLiteral("A rather long series name")}), 5000);
 }
 
 QTEST_MAIN(TestPlotWidget)

@@ -153,6 +153,60 @@ private Q_SLOTS:
                     .contains(QStringLiteral("the robot was not moved")));
     }
 
+    void histogramsAreReadableOnTheSmallestScreen()
+    {
+        // Less than the room the panel has in a 1280 × 800 main window (less the navigation and
+        // status bar): the plots still get their minimum width and, above the results, most of
+        // the height (they were 160 px high at 1280 × 800).
+        constexpr int kMinPlotWidth = 160;
+        constexpr int kMinPlotHeight = 180;
+        constexpr double kMinLabelGapPx = 6.0;
+        TuningPanel panel(m_context);
+        panel.resize(1060, 720);
+        QSignalSpy done(&panel, &TuningPanel::replayFinished);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+        auto *caption = child<QLabel>(&panel, QStringLiteral("histogramCaption"));
+        QVERIFY(caption && caption->isVisible());
+        QVERIFY(caption->text().contains(QStringLiteral("moves"), Qt::CaseInsensitive));
+        const auto defaults = core::learning::TuningProfile {}.edges;
+        for (int a = 0; a < core::learning::kAxes; ++a) {
+            auto *plot = panel.histograms()->plot(a);
+            const QString name = plot->objectName();
+            QVERIFY2(
+                plot->width() >= kMinPlotWidth && plot->height() >= kMinPlotHeight,
+                qPrintable(QStringLiteral("%1: %2×%3").arg(name).arg(plot->width()).arg(plot->height())));
+            QVERIFY(plot->yAxisTitle().isEmpty()); // the caption says what the bars count
+            // The edges stay where the profile puts them, painted under the bars.
+            const QStringList order = plot->paintOrder();
+            for (int k = 0; k < core::learning::kMaxLevel; ++k) {
+                for (const char *side : {"neg", "pos"}) {
+                    const QString edge = QStringLiteral("edge_%1_%2_%3")
+                                             .arg(name.mid(QStringLiteral("histogram_").size()))
+                                             .arg(QString::fromLatin1(side))
+                                             .arg(k);
+                    QVERIFY2(plot->hasReferenceLine(edge), qPrintable(edge));
+                    QVERIFY2(order.indexOf(edge) < order.indexOf(QStringLiteral("Readings")),
+                             qPrintable(edge));
+                }
+            }
+            QCOMPARE(plot->xMax(), -plot->xMin());
+            QVERIFY(plot->xMax() > defaults[std::size_t(a)].positive.back());
+            // Round ticks whose labels do not run together.
+            auto gapOk = [plot, kMinLabelGapPx] {
+                const auto labels = plot->drawnTickLabels(Qt::Horizontal);
+                if (labels.size() < 2)
+                    return false;
+                for (qsizetype i = 1; i < labels.size(); ++i)
+                    if (labels[i].rect.left() - labels[i - 1].rect.right() < kMinLabelGapPx)
+                        return false;
+                return true;
+            };
+            QTRY_VERIFY2_WITH_TIMEOUT(gapOk(), qPrintable(name), 5000);
+        }
+    }
+
     void proposalFillsEdgesAndShowsReasoning()
     {
         auto panel = makePanel();
