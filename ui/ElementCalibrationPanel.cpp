@@ -50,13 +50,15 @@ constexpr double kDefaultTolerancePctFs = 1.0; // issue 3: default non-linearity
 constexpr double kDefaultOutlierThreshold = 3.0;
 constexpr double kMinFontPoints = 10.0;
 
-const QString kPoints = QStringLiteral("Loading points");
-const QString kUnloading = QStringLiteral("Unloading points");
-const QString kExcluded = QStringLiteral("Excluded points");
+// Legend entries: one word each, so that all of them fit under a chart a third of the room wide
+// at 1280 × 800 ("Outlier residuals" was cut to "Outlier re..."). The axes say what is plotted.
+const QString kPoints = QStringLiteral("Loading");
+const QString kUnloading = QStringLiteral("Unloading");
+const QString kExcluded = QStringLiteral("Excluded");
 const QString kOutliers = QStringLiteral("Outliers");
 const QString kFitLine = QStringLiteral("Fit");
 const QString kResiduals = QStringLiteral("Residuals");
-const QString kResidualOutliers = QStringLiteral("Outlier residuals");
+const QString kResidualOutliers = QStringLiteral("Outliers");
 
 /// The shipped thesis tables per sensor version (App. E, Tables VI–XI).
 QStringList shippedTables(int version)
@@ -295,9 +297,15 @@ void ElementCalibrationPanel::buildUi()
     m_pointsPlot->addSeries(kUnloading, SeriesStyle::Scatter, QColor(0xE6, 0x9F, 0x00));
     m_pointsPlot->addSeries(kExcluded, SeriesStyle::Scatter, QColor(0xB0, 0xB0, 0xB0));
     m_pointsPlot->addSeries(kOutliers, SeriesStyle::Outlier);
+    // Up to five entries: a row under a chart 266 px wide cut them to "Lo...". A rising line
+    // leaves the top left corner empty (updateCharts moves the legend for a falling one).
+    m_pointsPlot->setLegendInside(Qt::AlignTop | Qt::AlignLeft);
     m_residualPlot = new PlotWidget(QStringLiteral("residualPlot"), this);
     m_residualPlot->addSeries(kResiduals, SeriesStyle::Scatter, QColor(0x00, 0x00, 0x00));
     m_residualPlot->addSeries(kResidualOutliers, SeriesStyle::Outlier);
+    // Title and y axis say that the points are residuals; the legend needs its room for the
+    // tolerance band and the outliers (three entries were cut in a chart 266 px wide).
+    m_residualPlot->setSeriesInLegend(kResiduals, false);
     m_residualPlot->setReferenceLine(QStringLiteral("zero"), Qt::Horizontal, 0.0, QColor(0x70, 0x70, 0x70));
     auto *middle = new QWidget(this);
     auto *middleLayout = new QVBoxLayout(middle);
@@ -707,6 +715,7 @@ void ElementCalibrationPanel::updateCharts()
         m_residualPlot->removeReferenceLine(QStringLiteral("toleranceHigh"));
         m_residualPlot->removeReferenceLine(QStringLiteral("toleranceLow"));
     }
+    m_pointsPlot->setLegendInside(Qt::AlignTop | (f && f->slopeVPerN < 0.0 ? Qt::AlignRight : Qt::AlignLeft));
     // Ranges follow the data once per change; live auto ranging is not wanted here.
     m_pointsPlot->fitRangesToData(0.06);
     m_residualPlot->fitRangesToData(0.12);

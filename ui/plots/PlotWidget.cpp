@@ -54,6 +54,11 @@ constexpr int kMinViewHeight = 120;
 constexpr int kFallbackColumns = 640;
 // Enough steps to get from any interval asked for to one tick over the whole plot.
 constexpr int kMaxTickWidenings = 24;
+// A legend inside the plot area: off the axes, over a see-through white that keeps grid lines
+// and data under it visible.
+constexpr double kLegendInsetPx = 6.0;
+const QColor kInsideLegendFill(255, 255, 255, 215);
+const QColor kInsideLegendBorder(0xC0, 0xC0, 0xC0);
 
 struct SeriesEntry
 {
@@ -200,6 +205,7 @@ struct PlotWidget::Private
     int lastColumns = 0;
     double lineWidth = kLineWidth;
     bool barsOverReferenceLines = false;
+    Qt::Alignment legendCorner; // empty: the legend is a row under the plot
     QMarginsF defaultPadding; // the chart layout's own, restored by setCompact(false)
     DynamicTicks xTicks;
     DynamicTicks yTicks;
@@ -290,6 +296,7 @@ PlotWidget::PlotWidget(const QString &objectName, QWidget *parent)
     // The decimation width follows the plot area, which the chart lays out after a resize.
     connect(d->chart, &QChart::plotAreaChanged, this, [this](const QRectF &) {
         updateDynamicTicks(); // how many labels fit depends on the size too
+        placeLegend();
         if (plotColumns() != d->lastColumns)
             refreshAllDisplayed();
     });
@@ -549,16 +556,84 @@ void PlotWidget::setLegendVisible(bool visible)
     d->chart->legend()->setVisible(visible);
 }
 
+void PlotWidget::setLegendInside(Qt::Alignment corner)
+{
+    QLegend *legend = d->chart->legend();
+    d->legendCorner = corner & (Qt::AlignLeft | Qt::AlignRight | Qt::AlignTop | Qt::AlignBottom);
+    if (!d->legendCorner) {
+        legend->setBackgroundVisible(false);
+        legend->setAlignment(Qt::AlignBottom);
+        legend->attachToChart();
+        return;
+    }
+    legend->detachFromChart();
+    legend->setAlignment(Qt::AlignLeft); // entries one under the other
+    legend->setBackgroundVisible(true);
+    legend->setBrush(kInsideLegendFill);
+    legend->setPen(QPen(kInsideLegendBorder, 1.0));
+    placeLegend();
+}
+
+Qt::Alignment PlotWidget::legendInside() const
+{
+    return d->legendCorner;
+}
+
+void PlotWidget::placeLegend()
+{
+    if (!d->legendCorner)
+        return;
+    QLegend *legend = d->chart->legend();
+    const QRectF area = d->chart->plotArea();
+    if (area.width() < 2.0 || area.height() < 2.0)
+        return; // placed once the chart has been laid out
+    // A detached legend fills the rectangle it is given column by column, and its own size hint
+    // counts each entry as high as its text only: given that, it puts every entry in a column of
+    // its own. Measure the entries as drawn (each text sits in its entry's item) instead.
+    const QFontMetricsF metrics(legend->font());
+    double rowHeight = metrics.height() + 9.0; // before the first layout: text, swatch margins
+    double rowWidth = 0.0;
+    int rows = 0;
+    for (QLegendMarker *marker : legend->markers()) {
+        if (marker->isVisible()) {
+            ++rows;
+            rowWidth = std::max(rowWidth, metrics.horizontalAdvance(marker->label()) + 2.0 * rowHeight);
+        }
+    }
+    for (QGraphicsItem *item : d->chart->scene()->items()) {
+        const auto *text = dynamic_cast<const QGraphicsTextItem *>(item);
+        if (text && text->parentItem() && legend->isAncestorOf(text) && text->isVisible()) {
+            rowHeight = std::max(rowHeight, text->parentItem()->boundingRect().height());
+            rowWidth = std::max(rowWidth, text->parentItem()->boundingRect().width());
+        }
+    }
+    qreal left = 0, top = 0, right = 0, bottom = 0;
+    legend->layout()->getContentsMargins(&left, &top, &right, &bottom);
+    const QSizeF size = QSizeF(rowWidth + left + right, rows * rowHeight + top + bottom)
+                            .boundedTo(area.size() - QSizeF(2 * kLegendInsetPx, 2 * kLegendInsetPx));
+    const double x = d->legendCorner & Qt::AlignRight ? area.right() - kLegendInsetPx - size.width()
+                                                      : area.left() + kLegendInsetPx;
+    const double y = d->legendCorner & Qt::AlignBottom ? area.bottom() - kLegendInsetPx - size.height()
+                                                       : area.top() + kLegendInsetPx;
+    legend->setGeometry(QRectF(QPointF(x, y), size));
+    legend->update();
+}
+
 QStringList PlotWidget::drawnLegendTexts() const
 {
     QLegend *legend = d->chart->legend();
     if (!legend->isVisible() || !d->chart->scene())
         return {};
     std::vector<std::pair<QPointF, QString>> found;
+    // The legend clips its entries to its frame: one outside it is cut too, however it is spelt.
+    const QRectF frame = legend->mapRectToScene(legend->rect()).adjusted(-1.0, -1.0, 1.0, 1.0);
     for (QGraphicsItem *item : d->chart->scene()->items()) {
         const auto *text = dynamic_cast<const QGraphicsTextItem *>(item);
-        if (text && text->isVisible() && legend->isAncestorOf(text) && !text->toPlainText().isEmpty())
-            found.emplace_back(text->sceneBoundingRect().topLeft(), text->toPlainText());
+        if (text && text->isVisible() && legend->isAncestorOf(text) && !text->toPlainText().isEmpty()) {
+            const QRectF r = text->sceneBoundingRect();
+            found.emplace_back(r.topLeft(),
+                               text->toPlainText() + (frame.contains(r) ? QString() : QStringLiteral("...")));
+        }
     }
     // Reading order: rows top to bottom, entries left to right.
     std::sort(found.begin(), found.end(), [](const auto &a, const auto &b) {
@@ -775,6 +850,7 @@ void PlotWidget::setSeriesVisible(const QString &name, bool visible)
         marker->setVisible(visible && it->second.inLegend);
     for (QLineSeries *piece : it->second.pieces)
         piece->setVisible(visible);
+    placeLegend();
 }
 
 void PlotWidget::setSeriesInLegend(const QString &name, bool inLegend)
@@ -786,6 +862,7 @@ void PlotWidget::setSeriesInLegend(const QString &name, bool inLegend)
     QAbstractSeries *s = d->main(it->second);
     for (QLegendMarker *marker : d->chart->legend()->markers(s))
         marker->setVisible(s->isVisible() && inLegend);
+    placeLegend();
 }
 
 void PlotWidget::setSeriesData(const QString &name, const QList<QPointF> &points)
@@ -950,6 +1027,7 @@ void PlotWidget::setReferenceLine(const QString &name, Qt::Orientation orientati
     if (d->autoRange)
         fitRangesToData();
     refreshReferenceLines();
+    placeLegend();
 }
 
 void PlotWidget::removeReferenceLine(const QString &name)

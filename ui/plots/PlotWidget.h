@@ -83,8 +83,14 @@ public:
     void fitRangesToData(double marginFraction = 0.05, bool niceNumbers = true);
 
     void setLegendVisible(bool visible);
+    /// @brief Draws the legend as a column inside the plot area, in @p corner (Qt::AlignTop or
+    /// Qt::AlignBottom with Qt::AlignLeft or Qt::AlignRight), instead of a row under it: for data
+    /// that leaves a corner empty, when a row would not have room for every entry. An empty
+    /// @p corner puts the legend back under the plot.
+    void setLegendInside(Qt::Alignment corner);
+    Qt::Alignment legendInside() const;
     /// @brief The texts the legend draws, visible entries only, as drawn: an entry that does not
-    /// fit ends in "..." here as on the screen.
+    /// fit ends in "..." here as on the screen, and so does one the legend's frame cuts off.
     QStringList drawnLegendTexts() const;
 
     /// @brief A tick label as the chart draws it.
@@ -190,6 +196,7 @@ private:
     void applyNiceRange(Qt::Orientation axis, double min, double max, int maxIntervals);
     void raiseDataSeries();
     void updateDynamicTicks();
+    void placeLegend();
 
     std::unique_ptr<Private> d;
 };

@@ -4,6 +4,7 @@
 #include "core/storage/Database.h"
 #include "ui/CalibrationPointsModel.h"
 #include "ui/ElementCalibrationPanel.h"
+#include "ui/plots/PlotWidget.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -64,6 +65,7 @@ private Q_SLOTS:
     void exportsCharts();
     void screenshotShowsRealData();
     void tablesShowEveryColumnWhole();
+    void chartLegendsAreNotCut();
     void loadMessageNamesFilesNotPaths();
 
 private:
@@ -481,6 +483,60 @@ void TestElementCalibrationPanel::tablesShowEveryColumnWhole()
             QVERIFY2(table->columnWidth(c) >= table->horizontalHeader()->sectionSizeHint(c),
                      qPrintable(table->model()->headerData(c, Qt::Horizontal).toString()));
     }
+}
+
+void TestElementCalibrationPanel::chartLegendsAreNotCut()
+{
+    // The room the panel has in a 1280 × 800 main window, less the navigation and status bar.
+    ElementCalibrationPanel panel(ui::AppContext {});
+    panel.resize(1060, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto *points = panel.findChild<ui::plots::PlotWidget *>(QStringLiteral("calibrationPlot"));
+    auto *residuals = panel.findChild<ui::plots::PlotWidget *>(QStringLiteral("residualPlot"));
+    QVERIFY(points && residuals);
+    // The screenshot's element: one outlier, kept in the fit.
+    QVERIFY(panel.loadShippedTables(1).hasValue());
+    panel.selectElement(6);
+    QTRY_COMPARE_WITH_TIMEOUT(
+        points->drawnLegendTexts(),
+        QStringList({QStringLiteral("Fit"), QStringLiteral("Loading"), QStringLiteral("Outliers")}), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(residuals->drawnLegendTexts(),
+                              QStringList({QStringLiteral("±1 % FS"), QStringLiteral("Outliers")}), 5000);
+    // An unticked row adds the excluded points to the legend.
+    auto *model = panel.pointsModel();
+    QVERIFY(model->setData(model->index(0, CalibrationPointsModel::UseColumn), Qt::Unchecked,
+                           Qt::CheckStateRole));
+    QTRY_COMPARE_WITH_TIMEOUT(points->drawnLegendTexts(),
+                              QStringList({QStringLiteral("Fit"), QStringLiteral("Loading"),
+                                           QStringLiteral("Excluded"), QStringLiteral("Outliers")}),
+                              5000);
+
+    // Loading and unloading points, an outlier and an unticked row: all five entries.
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("hysteresis.csv"));
+    {
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        QByteArray text = "load_N,element_1_V,series\n";
+        for (int i = 1; i <= 12; ++i)
+            text += QByteArray::number(10 * i) + ','
+                + QByteArray::number(0.01 * i + (i == 9 ? 0.02 : 0.0), 'f', 4) + ",loading\n";
+        for (int i = 11; i >= 2; i -= 3)
+            text += QByteArray::number(10 * i) + ',' + QByteArray::number(0.01 * i + 0.001, 'f', 4)
+                + ",unloading\n";
+        f.write(text);
+    }
+    QVERIFY(panel.loadCsvFiles({csv}).hasValue());
+    panel.selectElement(1);
+    QVERIFY(model->setData(model->index(0, CalibrationPointsModel::UseColumn), Qt::Unchecked,
+                           Qt::CheckStateRole));
+    QTRY_VERIFY_WITH_TIMEOUT(panel.fit(1) && !panel.fit(1)->outliers.empty(), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(
+        points->drawnLegendTexts(),
+        QStringList({QStringLiteral("Fit"), QStringLiteral("Loading"), QStringLiteral("Unloading"),
+                     QStringLiteral("Excluded"), QStringLiteral("Outliers")}),
+        5000);
 }
 
 void TestElementCalibrationPanel::loadMessageNamesFilesNotPaths()

@@ -42,6 +42,7 @@ private Q_SLOTS:
     void barsCanBePaintedOverReferenceLines();
     void tickLabelsKeepTheirGap();
     void drawnLegendShowsWhatIsCut();
+    void legendInsideHasRoomForEveryEntry();
 
 private:
     static QList<QPointF> noisyRamp(int count);
@@ -493,6 +494,32 @@ void TestPlotWidget::drawnLegendShowsWhatIsCut()
     QTRY_COMPARE_WITH_TIMEOUT(
         plot.drawnLegendTexts(),
         QStringList({QStringLiteral("Band"), QStringLiteral("A rather long series name")}), 5000);
+}
+
+void TestPlotWidget::legendInsideHasRoomForEveryEntry()
+{
+    const QStringList names = {QStringLiteral("Fit"), QStringLiteral("Loading"), QStringLiteral("Unloading"),
+                               QStringLiteral("Excluded")};
+    PlotWidget plot(QStringLiteral("inside"));
+    for (const QString &name : names)
+        plot.addSeries(name, SeriesStyle::Scatter);
+    plot.addSeries(QStringLiteral("Outliers"), SeriesStyle::Outlier);
+    plot.setXRange(0.0, 300.0);
+    plot.setYRange(0.0, 1.2);
+    plot.resize(266, 360); // a row under the plot cuts these five
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QTRY_VERIFY_WITH_TIMEOUT(plot.drawnLegendTexts().join(QString()).contains(QStringLiteral("...")), 5000);
+    plot.setLegendInside(Qt::AlignTop | Qt::AlignLeft);
+    QCOMPARE(plot.legendInside(), Qt::AlignTop | Qt::AlignLeft);
+    QTRY_COMPARE_WITH_TIMEOUT(plot.drawnLegendTexts(), names + QStringList {QStringLiteral("Outliers")},
+                              5000);
+    // Fewer entries, a shorter column: still every one whole.
+    plot.setSeriesVisible(QStringLiteral("Unloading"), false);
+    QTRY_COMPARE_WITH_TIMEOUT(plot.drawnLegendTexts().size(), 4, 5000);
+    QVERIFY(!plot.drawnLegendTexts().join(QString()).contains(QStringLiteral("...")));
+    plot.setLegendInside({});
+    QCOMPARE(plot.legendInside(), Qt::Alignment());
 }
 
 QTEST_MAIN(TestPlotWidget)
