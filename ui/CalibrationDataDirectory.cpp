@@ -21,9 +21,8 @@ QString CalibrationDataDirectory::path()
     const QString source = qEnvironmentVariable("SPLINECELL_SOURCE_DIR");
     if (!source.isEmpty())
         candidates << source + QStringLiteral("/calibration/data");
-    // A build that runs from its build folder finds the data next to this source file.
-    candidates << QFileInfo(QString::fromUtf8(__FILE__)).absolutePath()
-            + QStringLiteral("/../calibration/data");
+    // A build that runs from its build folder finds the data in its source tree (ui/CMakeLists.txt).
+    candidates << QStringLiteral(SPLINECELL_SOURCE_CALIBRATION_DATA);
 
     for (const QString &c : candidates) {
         const QFileInfo info(c);
