@@ -7,6 +7,8 @@
 #include <QRegularExpression>
 #include <QTextStream>
 
+#include <cmath>
+
 namespace sc::calibration {
 
 Expected<LoadingSet> LoadingSetReader::readFile(const QString &path)
@@ -112,18 +114,43 @@ Expected<LoadingSet> LoadingSetReader::parse(const QString &text, const QString 
         seen.emplace_back(values, row.line);
         LoadCase lc;
         lc.line = row.line;
+        // The bounds are checked in SI, after the unit conversion, so that e.g. 1e308 kgf is
+        // refused rather than becoming infinity.
         lc.magnitudeN = values[static_cast<std::size_t>(loadCol)] * toNewton;
+        if (!(std::abs(lc.magnitudeN) <= kMaxLoadN))
+            return makeError(QStringLiteral("load %1 N is beyond ±%2 N (the largest load a loading set may "
+                                            "state)")
+                                 .arg(lc.magnitudeN, 0, 'g', 6)
+                                 .arg(kMaxLoadN, 0, 'g', 3),
+                             sourceName, row.line, t.header().at(loadCol));
         Eigen::Vector3d dir;
         for (std::size_t i = 0; i < 3; ++i) {
             dir(static_cast<Eigen::Index>(i)) = values[static_cast<std::size_t>(dirCol[i])];
-            lc.pointM(static_cast<Eigen::Index>(i)) = values[static_cast<std::size_t>(pointCol[i])] * toMetre;
+            const double p = values[static_cast<std::size_t>(pointCol[i])] * toMetre;
+            if (!(std::abs(p) <= kMaxPointM))
+                return makeError(QStringLiteral("coordinate %1 m is beyond ±%2 m from the sensor origin")
+                                     .arg(p, 0, 'g', 6)
+                                     .arg(kMaxPointM, 0, 'g', 3),
+                                 sourceName, row.line, t.header().at(pointCol[i]));
+            lc.pointM(static_cast<Eigen::Index>(i)) = p;
         }
-        if (dir.norm() < 1e-12)
+        // Scale by the largest component before normalising: the squared norm of a finite
+        // direction such as (1e200, 0, 0) overflows to infinity, which made a zero direction.
+        const double largest = dir.cwiseAbs().maxCoeff();
+        if (largest == 0.0)
             return makeError(QStringLiteral("the load direction is the zero vector"), sourceName, row.line,
                              QStringLiteral("dir_x"));
-        lc.direction = dir.normalized();
-        for (std::size_t i = 0; i < 6; ++i)
-            lc.volts[i] = values[static_cast<std::size_t>(voltCol[i])];
+        lc.direction = (dir / largest).normalized();
+        for (std::size_t i = 0; i < 6; ++i) {
+            const double v = values[static_cast<std::size_t>(voltCol[i])];
+            if (!(std::abs(v) <= kMaxVolts))
+                return makeError(
+                    QStringLiteral("%1 V is beyond ±%2 V (no bridge amplifier puts out that much)")
+                        .arg(v, 0, 'g', 6)
+                        .arg(kMaxVolts, 0, 'g', 3),
+                    sourceName, row.line, t.header().at(voltCol[i]));
+            lc.volts[i] = v;
+        }
         set.cases.push_back(lc);
     }
     if (set.cases.empty())

@@ -14,10 +14,22 @@ namespace sc::calibration {
  * vector, normalised on reading), `point_x_<len>`, `point_y_<len>`, `point_z_<len>` (len m, mm
  * or in; the same unit for the three), `element_1_V` … `element_6_V`. `#` comments, blank lines
  * ignored. Errors name file, line and field, with the same rules as ElementCsvReader.
+ *
+ * Values beyond the k… bounds below (after conversion to SI) are refused: they are typing
+ * errors, and the check's least-squares fit squares products of loads, lever arms and voltages,
+ * which must stay finite. Any finite non-zero direction is accepted (it is scaled before it is
+ * normalised, so 1e200 does not overflow).
  */
 class LoadingSetReader
 {
 public:
+    /// Largest |load| a case may state, N (10⁹ N: beyond any test rig).
+    static constexpr double kMaxLoadN = 1e9;
+    /// Largest |coordinate| of a load point, m.
+    static constexpr double kMaxPointM = 1e3;
+    /// Largest |element voltage|, V.
+    static constexpr double kMaxVolts = 1e3;
+
     static Expected<LoadingSet> readFile(const QString &path);
     static Expected<LoadingSet> parse(const QString &text, const QString &sourceName);
     /// Writes @p set as CSV (loads in N, points in mm), the format readFile reads.

@@ -10,7 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace sc::calibration {
 
@@ -50,6 +52,12 @@ Expected<Eigen::Vector3d> point(const QJsonValue &v, double toMetre, const QStri
             return makeError(QStringLiteral("coordinate %1 is not a finite number").arg(i + 1), source, 0,
                              field);
         p(i) = a.at(i).toDouble() * toMetre;
+        if (!(std::abs(p(i)) <= SensorGeometry::kMaxCoordinateM))
+            return makeError(QStringLiteral("coordinate %1 is %2 m from the sensor origin, beyond ±%3 m")
+                                 .arg(i + 1)
+                                 .arg(p(i), 0, 'g', 6)
+                                 .arg(SensorGeometry::kMaxCoordinateM, 0, 'g', 3),
+                             source, 0, field);
     }
     return p;
 }
@@ -97,7 +105,13 @@ Expected<SensorGeometry> SensorGeometry::fromPoints(const Points &top, const Poi
         if (!top[i].allFinite() || !base[i].allFinite())
             return makeError(
                 QStringLiteral("rod %1 has a coordinate that is not a finite number").arg(i + 1));
-        if ((top[i] - base[i]).norm() < 1e-9)
+        if (!(top[i].cwiseAbs().maxCoeff() <= kMaxCoordinateM)
+            || !(base[i].cwiseAbs().maxCoeff() <= kMaxCoordinateM))
+            return makeError(QStringLiteral("rod %1 has a coordinate beyond ±%2 m from the sensor origin")
+                                 .arg(i + 1)
+                                 .arg(kMaxCoordinateM, 0, 'g', 3));
+        // stableNorm: the plain norm squares the components and overflows for huge ones.
+        if ((top[i] - base[i]).stableNorm() < 1e-9)
             return makeError(
                 QStringLiteral("rod %1 has zero length (top and base points coincide)").arg(i + 1));
     }
@@ -109,13 +123,13 @@ Expected<SensorGeometry> SensorGeometry::fromPoints(const Points &top, const Poi
 Eigen::Vector3d SensorGeometry::direction(int i) const
 {
     const std::size_t k = static_cast<std::size_t>(i);
-    return (m_top[k] - m_base[k]).normalized();
+    return (m_top[k] - m_base[k]).stableNormalized();
 }
 
 double SensorGeometry::rodLength(int i) const
 {
     const std::size_t k = static_cast<std::size_t>(i);
-    return (m_top[k] - m_base[k]).norm();
+    return (m_top[k] - m_base[k]).stableNorm();
 }
 
 double SensorGeometry::impliedRodLengthM() const
@@ -186,6 +200,14 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
         tp.heightM = *h * *toMetre;
         tp.offsetM = *d * *toMetre;
         tp.rodLengthM = *l * *toMetre;
+        const std::array<std::pair<double, const char *>, 4> lengths {
+            {{tp.radiusM, "R"}, {tp.heightM, "H"}, {tp.offsetM, "d"}, {tp.rodLengthM, "L"}}};
+        for (const auto &[metres, key] : lengths)
+            if (!(metres <= kMaxCoordinateM))
+                return makeError(QStringLiteral("%1 m is beyond the %2 m a sensor dimension may be")
+                                     .arg(metres, 0, 'g', 6)
+                                     .arg(kMaxCoordinateM, 0, 'g', 3),
+                                 source, 0, pre + QLatin1Char('.') + QLatin1String(key));
         tp.rodAngleRad = units::deg(*a);
         if (tp.radiusM - 2.0 * tp.offsetM <= 0.0)
             return makeError(QStringLiteral("R - 2d must be positive (the rods' horizontal projection)"),

@@ -27,6 +27,9 @@ class SensorGeometry
 {
 public:
     static constexpr int kElements = 6;
+    /// Largest |coordinate| of an attachment point (and largest R, H, d, L), m: a typing error
+    /// beyond it would make the coupling matrix overflow.
+    static constexpr double kMaxCoordinateM = 1e3;
     using Points = std::array<Eigen::Vector3d, kElements>;
 
     SensorGeometry() = default;

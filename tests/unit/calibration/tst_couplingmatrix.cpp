@@ -207,6 +207,16 @@ private Q_SLOTS:
                                    << "parameters.d";
         QTest::newRow("five rods") << head + R"("rods":[{},{},{},{},{}]})"
                                    << "rods";
+        QTest::newRow("R 1e200 mm") << head
+                + R"("parameters":{"R":1e200,"H":34.6,"d":9,"L":40,"rod_angle_deg":60}})"
+                                    << "parameters.R";
+        // Six rods, rod 3's top point far beyond the bound: its norm would overflow.
+        QByteArray rods = head + R"("rods":[)";
+        for (int i = 1; i <= 6; ++i)
+            rods += QByteArray(i > 1 ? "," : "") + R"({"element":)" + QByteArray::number(i) + R"(,"top":[)"
+                + (i == 3 ? "1e200" : "10") + R"(,0,0],"base":[0,0,-30]})";
+        QTest::newRow("rod coordinate 1e200 mm") << rods + "]}"
+                                                 << "rods[2].top";
         QTest::newRow("negative limit") << head
                 + R"("parameters":{"R":38,"H":34.6,"d":9,"L":40,"rod_angle_deg":60},"element_limit_N":-1})"
                                         << "element_limit_N";
@@ -219,6 +229,21 @@ private Q_SLOTS:
         QVERIFY(!g.hasValue());
         QCOMPARE(g.error().file, QStringLiteral("g.json"));
         QCOMPARE(g.error().field, field);
+    }
+
+    void hugeCoordinatesAreRefusedNotOverflowed()
+    {
+        SensorGeometry::Points top {};
+        SensorGeometry::Points base {};
+        for (std::size_t i = 0; i < top.size(); ++i) {
+            top[i] = Eigen::Vector3d(0.01 * static_cast<double>(i + 1), 0.0, 0.0);
+            base[i] = Eigen::Vector3d(0.0, 0.01, -0.03);
+        }
+        QVERIFY(SensorGeometry::fromPoints(top, base).hasValue());
+        top[4] = Eigen::Vector3d(1e200, 0.0, 0.0);
+        auto g = SensorGeometry::fromPoints(top, base);
+        QVERIFY(!g.hasValue());
+        QVERIFY2(g.error().message.contains(QStringLiteral("rod 5")), qPrintable(g.error().toString()));
     }
 
     void badGeometryFile()
