@@ -163,6 +163,18 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
     if (o.value(QStringLiteral("format")).toString() != kFormat)
         return makeError(QStringLiteral("is not a sensor geometry (expected \"%1\")").arg(kFormat), source, 0,
                          QStringLiteral("format"));
+    // "version" is the document format's (toJson writes 1), not the sensor's: the version-2
+    // sensor's file is a version-1 document.
+    if (!o.contains(QStringLiteral("version")))
+        return makeError(QStringLiteral("missing (the document format version, 1)"), source, 0,
+                         QStringLiteral("version"));
+    if (const QJsonValue version = o.value(QStringLiteral("version"));
+        !version.isDouble() || version.toDouble() != kFormatVersion)
+        return makeError(QStringLiteral("%1 is not a geometry format this build reads (it reads version %2)")
+                             .arg(version.isDouble() ? QString::number(version.toDouble())
+                                                     : QStringLiteral("a non-number"))
+                             .arg(kFormatVersion),
+                         source, 0, QStringLiteral("version"));
     const QString unit = o.value(QStringLiteral("length_unit")).toString();
     const auto toMetre = units::lengthFactorToMetre(unit);
     if (!toMetre)
@@ -213,6 +225,33 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
             return makeError(QStringLiteral("R - 2d must be positive (the rods' horizontal projection)"),
                              source, 0, QStringLiteral("parameters.d"));
         g = fromParameters(tp);
+        // L and the rod angle are printed alongside R, H, d, which alone place the rods: a
+        // typing error in one of the five shows as rods that do not have the printed length or
+        // angle. The tolerances admit the thesis' own rounding (version 1: 102.74 mm / 75.3°
+        // against the printed 103 mm / 74.8°).
+        for (int i = 0; i < kElements; ++i) {
+            const double length = g.rodLength(i);
+            if (std::abs(length - tp.rodLengthM) > kRodLengthTolerance * tp.rodLengthM)
+                return makeError(
+                    QStringLiteral("rod %1 is %2 %3 long between its attachment points (from R, H "
+                                   "and d), but L is %4 %3: more than %5 % apart")
+                        .arg(i + 1)
+                        .arg(length / *toMetre, 0, 'g', 5)
+                        .arg(unit)
+                        .arg(*l)
+                        .arg(100.0 * kRodLengthTolerance),
+                    source, 0, pre + QStringLiteral(".L"));
+            const Eigen::Vector3d u = g.direction(i);
+            const double angleDeg = units::toDeg(std::atan2(std::abs(u.z()), std::hypot(u.x(), u.y())));
+            if (std::abs(angleDeg - *a) > kRodAngleToleranceDeg)
+                return makeError(QStringLiteral("rod %1 leans at %2° from the plate plane (from R, H and d), "
+                                                "but rod_angle_deg is %3°: more than %4° apart")
+                                     .arg(i + 1)
+                                     .arg(angleDeg, 0, 'f', 2)
+                                     .arg(*a)
+                                     .arg(kRodAngleToleranceDeg),
+                                 source, 0, pre + QStringLiteral(".rod_angle_deg"));
+        }
     } else {
         const QJsonValue rodsValue = o.value(QStringLiteral("rods"));
         if (!rodsValue.isArray() || rodsValue.toArray().size() != kElements)
@@ -272,7 +311,7 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
 QJsonObject SensorGeometry::toJson() const
 {
     QJsonObject o {{QStringLiteral("format"), kFormat},
-                   {QStringLiteral("version"), 1},
+                   {QStringLiteral("version"), kFormatVersion},
                    {QStringLiteral("name"), m_name},
                    {QStringLiteral("source"), m_source},
                    {QStringLiteral("length_unit"), QStringLiteral("mm")}};

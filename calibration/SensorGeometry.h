@@ -30,6 +30,12 @@ public:
     /// Largest |coordinate| of an attachment point (and largest R, H, d, L), m: a typing error
     /// beyond it would make the coupling matrix overflow.
     static constexpr double kMaxCoordinateM = 1e3;
+    /// The document format version fromJson reads and toJson writes (the "version" field).
+    static constexpr int kFormatVersion = 1;
+    /// How far (relative) each rod's length from R, H, d may be from the stated L.
+    static constexpr double kRodLengthTolerance = 0.02;
+    /// How far each rod's angle from the plate plane may be from the stated rod_angle_deg, °.
+    static constexpr double kRodAngleToleranceDeg = 1.0;
     using Points = std::array<Eigen::Vector3d, kElements>;
 
     SensorGeometry() = default;
@@ -38,7 +44,9 @@ public:
     static SensorGeometry fromParameters(const ThesisGeometryParameters &p);
     /// @brief Any arrangement, point by point (metres). Fails when a rod has zero length.
     static Expected<SensorGeometry> fromPoints(const Points &top, const Points &base);
-    /// @brief Reads a geometry document (format in calibration/data/README.md).
+    /// @brief Reads a geometry document (format in calibration/data/README.md). Refuses a
+    /// "version" other than kFormatVersion and parameters whose L or rod_angle_deg disagree with
+    /// the rods R, H and d place (kRodLengthTolerance, kRodAngleToleranceDeg), naming the rod.
     static Expected<SensorGeometry> fromJsonFile(const QString &path);
     /// @brief Parses a geometry document; @p source names it in errors.
     static Expected<SensorGeometry> fromJson(const QJsonObject &object, const QString &source);

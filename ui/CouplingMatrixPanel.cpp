@@ -682,8 +682,10 @@ void CouplingMatrixPanel::showGeometryPoints()
                                .arg(QString::number(impliedL, 'f', 2), QString::number(printedL, 'f', 2),
                                     QString::number(impliedAngle, 'f', 2),
                                     QString::number(printedAngle, 'f', 2)));
+        // The same tolerances as a geometry file is read with.
         const bool off
-            = std::abs(impliedL - printedL) > 0.02 * printedL || std::abs(impliedAngle - printedAngle) > 1.0;
+            = std::abs(impliedL - printedL) > calibration::SensorGeometry::kRodLengthTolerance * printedL
+            || std::abs(impliedAngle - printedAngle) > calibration::SensorGeometry::kRodAngleToleranceDeg;
         m_implied->setStyleSheet(off ? QStringLiteral("color: #b05000;") : QString());
     } else {
         m_implied->setText(tr("Rod lengths: %1 mm").arg([this] {

@@ -190,10 +190,10 @@ private Q_SLOTS:
     {
         QTest::addColumn<QByteArray>("json");
         QTest::addColumn<QString>("field");
-        const QByteArray head = R"({"format":"splinecell-sensor-geometry","length_unit":"mm",)";
+        const QByteArray head = R"({"format":"splinecell-sensor-geometry","version":1,"length_unit":"mm",)";
         QTest::newRow("format") << QByteArray(R"({"format":"x"})") << "format";
         QTest::newRow("unit") << QByteArray(
-            R"({"format":"splinecell-sensor-geometry","length_unit":"furlong","parameters":{}})")
+            R"({"format":"splinecell-sensor-geometry","version":1,"length_unit":"furlong","parameters":{}})")
                               << "length_unit";
         QTest::newRow("neither") << head + R"("name":"x"})"
                                  << "";
