@@ -119,14 +119,16 @@ QJsonObject elementFitToJson(const ElementFit &f, bool withPoints)
     return o;
 }
 
-Expected<ElementFit> elementFitFromJson(const QJsonObject &o, const QString &source)
+/// The fit at position @p index of "elements" (fields are named by that position, as JSON
+/// paths, so that JsonFile can find their line).
+Expected<ElementFit> elementFitFromJson(const QJsonObject &o, const QString &source, qsizetype index)
 {
     ElementFit f;
+    const QString prefix = QStringLiteral("elements[%1].").arg(index);
     const int element = o.value(QStringLiteral("element")).toInt(0);
     if (element < 1 || element > 6)
-        return makeError(QStringLiteral("must be 1..6"), source, 0, QStringLiteral("elements[].element"));
+        return makeError(QStringLiteral("must be 1..6"), source, 0, prefix + QStringLiteral("element"));
     f.element = element;
-    const QString prefix = QStringLiteral("elements[%1].").arg(element);
     auto slope = requiredNumber(o, QStringLiteral("slope_V_per_N"), source, prefix);
     if (!slope)
         return slope.error();
@@ -310,14 +312,15 @@ Expected<CalibrationDocument> CalibrationDocument::fromJson(const QJsonObject &o
                              QStringLiteral("date"));
     }
     std::array<bool, 6> seen {};
-    for (const QJsonValue &v : o.value(QStringLiteral("elements")).toArray()) {
-        auto f = elementFitFromJson(v.toObject(), source);
+    const QJsonArray elements = o.value(QStringLiteral("elements")).toArray();
+    for (qsizetype i = 0; i < elements.size(); ++i) {
+        auto f = elementFitFromJson(elements.at(i).toObject(), source, i);
         if (!f)
             return f.error();
         const std::size_t k = static_cast<std::size_t>(f->element - 1);
         if (seen[k])
             return makeError(QStringLiteral("element %1 appears twice").arg(f->element), source, 0,
-                             QStringLiteral("elements"));
+                             QStringLiteral("elements[%1].element").arg(i));
         seen[k] = true;
         d.elements.push_back(std::move(f).value());
     }
@@ -366,10 +369,7 @@ Expected<CalibrationDocument> CalibrationDocument::fromJson(const QJsonObject &o
 
 Expected<CalibrationDocument> CalibrationDocument::loadFile(const QString &path)
 {
-    auto object = JsonFile::readObject(path);
-    if (!object)
-        return object.error();
-    return fromJson(*object, path);
+    return JsonFile::read(path, &CalibrationDocument::fromJson);
 }
 
 Expected<void> CalibrationDocument::saveFile(const QString &path) const

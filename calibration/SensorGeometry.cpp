@@ -152,10 +152,7 @@ double SensorGeometry::impliedRodAngleRad() const
 
 Expected<SensorGeometry> SensorGeometry::fromJsonFile(const QString &path)
 {
-    auto object = JsonFile::readObject(path);
-    if (!object)
-        return object.error();
-    return fromJson(*object, path);
+    return JsonFile::read(path, &SensorGeometry::fromJson);
 }
 
 Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QString &source)

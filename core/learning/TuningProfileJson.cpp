@@ -381,10 +381,7 @@ Expected<TuningProfile> TuningProfileJson::fromJson(const QJsonObject &object, c
 
 Expected<TuningProfile> TuningProfileJson::read(const QString &path)
 {
-    auto object = calibration::JsonFile::readObject(path);
-    if (!object)
-        return object.error();
-    return fromJson(*object, path);
+    return calibration::JsonFile::read(path, &TuningProfileJson::fromJson);
 }
 
 Expected<void> TuningProfileJson::write(const QString &path, const TuningProfile &profile)

@@ -149,6 +149,45 @@ private Q_SLOTS:
         QVERIFY(bad.err.contains("not valid JSON"));
     }
 
+    void couplingErrorNamesTheLine_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<QString>("field"); // empty: none (a parse error)
+        const QByteArray head = "{\n  \"format\": \"splinecell-sensor-geometry\",\n";
+        QTest::newRow("L disagrees with R, H, d") << head
+                + "  \"version\": 1,\n  \"length_unit\": \"mm\",\n  \"parameters\": {\n"
+                  "    \"R\": 38, \"H\": 34.6, \"d\": 9,\n    \"L\": 400,\n    \"rod_angle_deg\": 60\n  "
+                  "}\n}\n" << 7 << "parameters.L";
+        QTest::newRow("unknown version")
+            << head + "  \"length_unit\": \"mm\",\n  \"version\": 3,\n  \"parameters\": {}\n}\n"
+            << 4 << "version";
+        QTest::newRow("not valid JSON") << head + "  \"version\": 1\n  \"length_unit\": \"mm\"\n}\n"
+                                        << 4 << "";
+    }
+    void couplingErrorNamesTheLine()
+    {
+        QFETCH(QByteArray, text);
+        QFETCH(int, line);
+        QFETCH(QString, field);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("geometry.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(text);
+        f.close();
+        const Run r
+            = cli({QStringLiteral("calibrate"), QStringLiteral("coupling"), path, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 1);
+        const QByteArray where
+            = (path + QLatin1Char(':') + QString::number(line) + QLatin1Char(':')).toUtf8();
+        QVERIFY2(r.err.contains(where), r.err.constData());
+        const QJsonObject error = r.json().value(QStringLiteral("error")).toObject();
+        QCOMPARE(error.value(QStringLiteral("file")).toString(), path);
+        QCOMPARE(error.value(QStringLiteral("line")).toInt(), line);
+        QCOMPARE(error.value(QStringLiteral("field")).toString(), field);
+    }
+
     void checkJson()
     {
         const Run r = cli({QStringLiteral("calibrate"), QStringLiteral("check"),

@@ -84,17 +84,17 @@ private Q_SLOTS:
                               << "date";
         QTest::newRow("element 9") << QByteArray(
             R"({"format":"splinecell-calibration","version":1,"elements":[{"element":9}]})")
-                                   << "elements[].element";
+                                   << "elements[0].element";
         QTest::newRow("no slope") << QByteArray(
-            R"({"format":"splinecell-calibration","version":1,"elements":[{"element":2,"intercept_V":0}]})")
-                                  << "elements[2].slope_V_per_N";
+            R"({"format":"splinecell-calibration","version":1,"elements":[{"element":1,"slope_V_per_N":1,"intercept_V":0},{"element":2,"intercept_V":0}]})")
+                                  << "elements[1].slope_V_per_N"; // the JSON path: index 1, not element 1
         QTest::newRow("zero slope") << QByteArray(
             R"({"format":"splinecell-calibration","version":1,"elements":[{"element":2,"slope_V_per_N":0,"intercept_V":0}]})")
-                                    << "elements[2].slope_V_per_N";
+                                    << "elements[0].slope_V_per_N";
         QTest::newRow("twice") << QByteArray(R"({"format":"splinecell-calibration","version":1,"elements":[)"
                                              R"({"element":1,"slope_V_per_N":1,"intercept_V":0},)"
                                              R"({"element":1,"slope_V_per_N":1,"intercept_V":0}]})")
-                               << "elements";
+                               << "elements[1].element";
         QTest::newRow("matrix") << QByteArray(
             R"({"format":"splinecell-calibration","version":1,"coupling_matrix":[[1,2]]})")
                                 << "coupling_matrix";
@@ -102,6 +102,44 @@ private Q_SLOTS:
             R"({"format":"splinecell-calibration","version":1,"geometry":{"format":"x"}})")
                                   << "geometry.format";
     }
+    /// From a file, the error also names the line of the field (the key, or the array element).
+    void refusesNamingTheLine_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<QString>("field");
+        const QByteArray head = "{\n  \"format\": \"splinecell-calibration\",\n  \"version\": 1,\n";
+        QTest::newRow("second element's slope") << head
+                + "  \"elements\": [\n    {\"element\": 1, \"slope_V_per_N\": 1, \"intercept_V\": 0},\n"
+                  "    {\"element\": 2,\n     \"slope_V_per_N\": 0,\n     \"intercept_V\": 0}\n  ]\n}\n"
+                                                << 7 << "elements[1].slope_V_per_N";
+        QTest::newRow("geometry's L") << head
+                + "  \"geometry\": {\"format\": \"splinecell-sensor-geometry\", \"version\": 1,\n"
+                  "    \"length_unit\": \"mm\", \"parameters\": {\"R\": 38, \"H\": 34.6, \"d\": 9,\n"
+                  "      \"L\": 400, \"rod_angle_deg\": 60}}\n}\n"
+                                      << 6 << "geometry.parameters.L";
+        QTest::newRow("date") << head + "\n  \"date\": \"yesterday\"\n}\n" << 5 << "date";
+    }
+    void refusesNamingTheLine()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(int, line);
+        QFETCH(QString, field);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("c.json"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(json);
+        }
+        auto doc = CalibrationDocument::loadFile(path);
+        QVERIFY(!doc.hasValue());
+        QCOMPARE(doc.error().field, field);
+        QCOMPARE(doc.error().line, line);
+        QVERIFY2(doc.error().toString().startsWith(path + QLatin1Char(':') + QString::number(line) + ": "),
+                 qPrintable(doc.error().toString()));
+    }
+
     void refuses()
     {
         QFETCH(QByteArray, json);

@@ -76,6 +76,83 @@ private Q_SLOTS:
         QCOMPARE(o.error().line, 3);
     }
 
+    void lineOfField_data()
+    {
+        QTest::addColumn<QByteArray>("bytes");
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<int>("line"); // 0: unknown
+        const QByteArray geometry = "{\n"
+                                    "  \"format\": \"g\",\n"
+                                    "  \"L\": 1,\n"
+                                    "  \"parameters\": {\n"
+                                    "    \"R\": 38, \"L\": 40,\n"
+                                    "    \"note\": \"a \\\"quoted\\\" {brace} [and] L: 3\",\n"
+                                    "    \"rod_angle_deg\": 60\n"
+                                    "  },\n"
+                                    "  \"rods\": [\n"
+                                    "    {\"top\": [1, 2, 3]},\n"
+                                    "    {\"top\": [4, 5, 6]},\n"
+                                    "    {\n"
+                                    "      \"top\": [7, 8, 9]}\n"
+                                    "  ],\n"
+                                    "  \"weights\": [1,\n"
+                                    "    0.9,\n"
+                                    "    0.8]\n"
+                                    "}\n";
+        QTest::newRow("top-level key") << geometry << "format" << 2;
+        QTest::newRow("top-level L, not the nested one") << geometry << "L" << 3;
+        QTest::newRow("nested L, not the top-level one") << geometry << "parameters.L" << 5;
+        QTest::newRow("after a string with quotes and brackets")
+            << geometry << "parameters.rod_angle_deg" << 7;
+        QTest::newRow("array of objects") << geometry << "rods[2].top" << 13;
+        QTest::newRow("array element") << geometry << "rods[1]" << 11;
+        QTest::newRow("number in an array") << geometry << "weights[2]" << 17;
+        QTest::newRow("number in an array, first line") << geometry << "weights[0]" << 15;
+        QTest::newRow("element of a one-line array") << geometry << "rods[0].top[2]" << 10;
+        QTest::newRow("missing key") << geometry << "parameters.H" << 0;
+        QTest::newRow("index beyond the array") << geometry << "rods[3]" << 0;
+        QTest::newRow("no index given") << geometry << "rods[].top" << 0;
+        QTest::newRow("no field") << geometry << "" << 0;
+        QTest::newRow("duplicate key: ambiguous") << QByteArray("{\n\"a\": 1,\n\"a\": 2\n}") << "a" << 0;
+        QTest::newRow("dotted key and nested path: ambiguous")
+            << QByteArray("{\n\"a.b\": 1,\n\"a\": {\n\"b\": 2}}") << "a.b" << 0;
+        QTest::newRow("escaped key") << QByteArray("{\n\n\"\\u0041x\": 1}") << "Ax" << 3;
+        QTest::newRow("not JSON") << QByteArray("{\n\"a\": ") << "a" << 0;
+        QTest::newRow("CRLF lines") << QByteArray("{\r\n\"a\": 1,\r\n\"b\": 2\r\n}") << "b" << 3;
+    }
+    void lineOfField()
+    {
+        QFETCH(QByteArray, bytes);
+        QFETCH(QString, field);
+        QFETCH(int, line);
+        QCOMPARE(JsonFile::lineOfField(bytes, field), line);
+    }
+
+    void readGivesAFieldErrorItsLine()
+    {
+        const QString path = write(QStringLiteral("n.json"), "{\n  \"a\": 1,\n  \"n\": \"x\"\n}\n");
+        const auto parse = [](const QJsonObject &o, const QString &source) -> sc::calibration::Expected<int> {
+            if (!o.value(QStringLiteral("n")).isDouble())
+                return sc::calibration::makeError(QStringLiteral("must be a number"), source, 0,
+                                                  QStringLiteral("n"));
+            return o.value(QStringLiteral("n")).toInt();
+        };
+        auto n = JsonFile::read(path, parse);
+        QVERIFY(!n.hasValue());
+        QCOMPARE(n.error().line, 3);
+        QCOMPARE(n.error().toString(), path + QStringLiteral(":3: field 'n': must be a number"));
+    }
+
+    void parseErrorGivesTheColumn()
+    {
+        // QJsonParseError's offset is just past the quote of "b" (the first character of line 3
+        // that cannot follow 1): column 4.
+        auto o = JsonFile::parseObject("{\n  \"a\": 1\n  \"b\": 2\n}\n", QStringLiteral("c.json"));
+        QVERIFY(!o.hasValue());
+        QCOMPARE(o.error().line, 3);
+        QVERIFY2(o.error().message.contains(QStringLiteral("column 4")), qPrintable(o.error().message));
+    }
+
     void lineAt_data()
     {
         QTest::addColumn<QByteArray>("bytes");

@@ -335,6 +335,42 @@ private Q_SLOTS:
         QVERIFY2(r.error().message.contains(message), qPrintable(r.error().toString()));
     }
 
+    /// Read from a file, a field error also gives the line the field is on.
+    void badFieldInAFileNamesTheLine_data()
+    {
+        QTest::addColumn<QString>("path");
+        QTest::addColumn<QJsonValue>("value");
+        QTest::addColumn<QString>("onTheLine"); // text the named line must hold
+        QTest::newRow("weight above 1") << "weights[0]" << QJsonValue(1.2) << "1.2";
+        QTest::newRow("edge not a number")
+            << "edges.My.positive[3]" << QJsonValue(QStringLiteral("x")) << "\"x\"";
+        QTest::newRow("lower above upper") << "thresholds_N.Fz.lower" << QJsonValue(20.0) << "\"lower\": 20";
+        QTest::newRow("unknown field") << "increments.w_mm" << QJsonValue(1.0) << "\"w_mm\"";
+    }
+    void badFieldInAFileNamesTheLine()
+    {
+        QFETCH(QString, path);
+        QFETCH(QJsonValue, value);
+        QFETCH(QString, onTheLine);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("p.json"));
+        const QByteArray text = QJsonDocument(with(path, value)).toJson(QJsonDocument::Indented);
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        const auto r = TuningProfileJson::read(file);
+        QVERIFY2(!r, "a bad profile was accepted");
+        QCOMPARE(r.error().file, file);
+        QVERIFY2(r.error().line > 0, qPrintable(r.error().toString()));
+        const QList<QByteArray> lines = text.split('\n');
+        QVERIFY(r.error().line <= lines.size());
+        QVERIFY2(lines.at(r.error().line - 1).contains(onTheLine.toUtf8()),
+                 lines.at(r.error().line - 1).constData());
+        QVERIFY(r.error().toString().startsWith(file + QLatin1Char(':') + QString::number(r.error().line)));
+    }
+
     void validatorListsEveryProblem()
     {
         TuningProfile p;
