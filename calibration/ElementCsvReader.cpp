@@ -18,6 +18,19 @@ namespace {
 constexpr int kMinPoints = 3;
 
 /// Rules every series obeys, whether read or typed in; @p loadField names the load column.
+/// @p value (in @p unit, after conversion) within ±@p bound, else an error at @p line / @p field.
+Expected<void> checkBound(double value, double bound, const QString &unit, const QString &source, int line,
+                          const QString &field)
+{
+    if (std::abs(value) <= bound)
+        return {};
+    return makeError(QStringLiteral("%1 %2 is beyond ±%3 %2 (the largest a calibration point may state)")
+                         .arg(value, 0, 'g', 6)
+                         .arg(unit)
+                         .arg(bound, 0, 'g', 3),
+                     source, line, field);
+}
+
 Expected<void> checkSeries(const ElementSeries &s, const QString &source, const QString &loadField,
                            int headerLine)
 {
@@ -170,11 +183,19 @@ Expected<CalibrationSet> ElementCsvReader::parse(const QString &text, const QStr
         auto load = t.number(row, loadCol);
         if (!load)
             return load.error();
+        if (auto ok = checkBound(*load * toNewton, kMaxLoadN, QStringLiteral("N"), sourceName, row.line,
+                                 t.header().at(loadCol));
+            !ok)
+            return ok.error();
         std::vector<double> values {*load};
         for (std::size_t k = 0; k < elementCols.size(); ++k) {
             auto v = t.number(row, elementCols[k].first);
             if (!v)
                 return v.error();
+            if (auto ok = checkBound(*v, kMaxVolts, QStringLiteral("V"), sourceName, row.line,
+                                     t.header().at(elementCols[k].first));
+                !ok)
+                return ok.error();
             values.push_back(*v);
         }
         if (const auto [it, fresh] = seen.try_emplace({unloading, values}, row.line); !fresh)
@@ -207,6 +228,18 @@ Expected<void> ElementCsvReader::validate(const ElementSeries &series)
 {
     if (auto ok = checkSeries(series, series.sourceFile, QStringLiteral("load"), 0); !ok)
         return ok;
+    for (std::size_t i = 0; i < series.loadsN.size(); ++i) {
+        const int line = i < series.lines.size() ? series.lines[i] : 0;
+        if (auto ok = checkBound(series.loadsN[i], kMaxLoadN, QStringLiteral("N"), series.sourceFile, line,
+                                 QStringLiteral("load"));
+            !ok)
+            return ok;
+        if (i < series.volts.size())
+            if (auto ok = checkBound(series.volts[i], kMaxVolts, QStringLiteral("V"), series.sourceFile, line,
+                                     QStringLiteral("element_%1_V").arg(series.element));
+                !ok)
+                return ok;
+    }
     std::map<std::pair<double, double>, std::size_t> seen; // (load, volts) → first row
     for (std::size_t i = 0; i < series.loadsN.size(); ++i) {
         if (const auto [it, fresh] = seen.try_emplace({series.loadsN[i], series.volts[i]}, i); !fresh)

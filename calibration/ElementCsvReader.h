@@ -16,11 +16,17 @@ namespace sc::calibration {
  * column whose cells are `loading` or `unloading` (absent: every row is loading). Lines starting
  * with `#` and blank lines are ignored. Every refusal names the file, the line and the field:
  * non-numbers, NaN/inf, missing columns or cells, fewer than 3 points, all loads equal,
- * duplicate rows, unknown units, unknown columns.
+ * duplicate rows, unknown units, unknown columns, and a load or voltage beyond the bounds below
+ * (in N after the unit conversion): the fit squares the loads, and 1e300 kgf made it NaN.
  */
 class ElementCsvReader
 {
 public:
+    /// Largest |load| a calibration point may state, N (10⁹ N: beyond any test rig).
+    static constexpr double kMaxLoadN = 1e9;
+    /// Largest |element voltage|, V.
+    static constexpr double kMaxVolts = 1e3;
+
     /// Reads @p path.
     static Expected<CalibrationSet> readFile(const QString &path);
     /// Reads several files (e.g. Tables VII, IX, XI) into one set; an element may appear once.

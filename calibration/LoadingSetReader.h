@@ -1,5 +1,6 @@
 #pragma once
 
+#include "calibration/ElementCsvReader.h"
 #include "calibration/Expected.h"
 #include "calibration/LoadingSet.h"
 
@@ -23,12 +24,12 @@ namespace sc::calibration {
 class LoadingSetReader
 {
 public:
-    /// Largest |load| a case may state, N (10⁹ N: beyond any test rig).
-    static constexpr double kMaxLoadN = 1e9;
+    /// Largest |load| a case may state, N (the element CSV's bound).
+    static constexpr double kMaxLoadN = ElementCsvReader::kMaxLoadN;
     /// Largest |coordinate| of a load point, m.
     static constexpr double kMaxPointM = 1e3;
-    /// Largest |element voltage|, V.
-    static constexpr double kMaxVolts = 1e3;
+    /// Largest |element voltage|, V (the element CSV's bound).
+    static constexpr double kMaxVolts = ElementCsvReader::kMaxVolts;
 
     static Expected<LoadingSet> readFile(const QString &path);
     static Expected<LoadingSet> parse(const QString &text, const QString &sourceName);

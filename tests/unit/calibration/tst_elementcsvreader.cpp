@@ -71,6 +71,16 @@ private Q_SLOTS:
         QTest::newRow("inf") << h + "1,0.1\ninf,0.2\n3,0.3\n"
                              << 3 << "load_kgf"
                              << "infinity";
+        // Finite as typed, but the fit squares the loads: 1e300 kgf made every figure NaN.
+        QTest::newRow("load 1e300 kgf") << h + "1,0.1\n2,0.2\n1e300,0.3\n"
+                                        << 4 << "load_kgf"
+                                        << "beyond";
+        QTest::newRow("3e8 kgf beyond, 1e8 kgf (9.8e8 N) not") << h + "1,0.1\n2,0.2\n1e8,0.3\n3e8,0.4\n"
+                                                               << 5 << "load_kgf"
+                                                               << "beyond";
+        QTest::newRow("volts 1e300") << h + "1,0.1\n2,1e300\n3,0.3\n"
+                                     << 3 << "element_1_V"
+                                     << "beyond";
         QTest::newRow("missing cell") << h + "1,0.1\n2\n3,0.3\n"
                                       << 3 << "element_1_V"
                                       << "missing columns";
@@ -127,6 +137,24 @@ private Q_SLOTS:
         QCOMPARE(e.field, field);
         QVERIFY2(e.message.contains(message, Qt::CaseInsensitive), qPrintable(e.toString()));
         QVERIFY(e.toString().startsWith(QStringLiteral("bad.csv")));
+    }
+
+    void validateRefusesOutOfBounds()
+    {
+        ElementSeries s;
+        s.element = 2;
+        s.loadsN = {1.0, 2.0, 3.0};
+        s.volts = {0.1, 0.2, 0.3};
+        QVERIFY(ElementCsvReader::validate(s).hasValue());
+        s.loadsN[1] = 2e9; // typed in the GUI
+        auto e = ElementCsvReader::validate(s);
+        QVERIFY(!e.hasValue());
+        QCOMPARE(e.error().field, QStringLiteral("load"));
+        s.loadsN[1] = 2.0;
+        s.volts[2] = -5e3;
+        e = ElementCsvReader::validate(s);
+        QVERIFY(!e.hasValue());
+        QCOMPARE(e.error().field, QStringLiteral("element_2_V"));
     }
 
     void badFixtureFilesOnDisk_data()
