@@ -3,9 +3,11 @@
 #include "core/cli/ExitCode.h"
 #include "core/sim/MeshingSimulation.h"
 
+#include <QJsonArray>
 #include <QJsonObject>
 
 #include <cmath>
+#include <vector>
 
 namespace sc::core::cli {
 
@@ -69,11 +71,54 @@ int MeshSimCommand::run(const QCommandLineParser &parser, const QStringList &pos
     }
     const sim::MeshingSimulation::Result r = simulation->run();
 
+    // The table's figures, for the text and the JSON alike.
+    struct Row
+    {
+        double expected = 0.0;
+        double cumulativePct = 0.0;
+    };
+    std::vector<Row> rows;
+    std::int64_t cumulative = 0;
+    int p90 = -1;
+    for (std::size_t k = 0; k < r.histogram.size(); ++k) {
+        cumulative += r.histogram[k];
+        const double frac = static_cast<double>(cumulative) / static_cast<double>(s.attempts);
+        if (p90 < 0 && frac >= 0.9)
+            p90 = static_cast<int>(k);
+        const double expected
+            = sim::MeshingSimulation::probability(static_cast<int>(k), s.pNotMeshFirst, s.pNotMeshSecond)
+            * static_cast<double>(s.attempts);
+        rows.push_back({expected, 100.0 * frac});
+    }
+
     if (out.json()) {
+        // Every figure of the text, under the names it prints them with (units in the key).
         QJsonObject histogram;
-        for (std::size_t k = 0; k < r.histogram.size(); ++k)
+        QJsonArray table;
+        for (std::size_t k = 0; k < r.histogram.size(); ++k) {
             histogram.insert(QString::number(k), static_cast<qint64>(r.histogram[k]));
-        out.document(QJsonObject {{QStringLiteral("histogram"), histogram}});
+            table.append(QJsonObject {{QStringLiteral("rotation_deg"), static_cast<int>(k)},
+                                      {QStringLiteral("attempts"), static_cast<qint64>(r.histogram[k])},
+                                      {QStringLiteral("expected"), rows[k].expected},
+                                      {QStringLiteral("cumulative_pct"), rows[k].cumulativePct}});
+        }
+        out.document(QJsonObject {
+            {QStringLiteral("attempts"), static_cast<qint64>(s.attempts)},
+            {QStringLiteral("direction"), direction},
+            // A string: a 64-bit seed does not fit a JSON number (a double) exactly.
+            {QStringLiteral("seed"), QString::number(s.seed)},
+            {QStringLiteral("p_first"), s.pNotMeshFirst},
+            {QStringLiteral("threshold_first"), sim::MeshingSimulation::threshold(s.pNotMeshFirst)},
+            {QStringLiteral("effective_p_first"), sim::MeshingSimulation::effectiveNotMesh(s.pNotMeshFirst)},
+            {QStringLiteral("p_second"), s.pNotMeshSecond},
+            {QStringLiteral("threshold_second"), sim::MeshingSimulation::threshold(s.pNotMeshSecond)},
+            {QStringLiteral("effective_p_second"),
+             sim::MeshingSimulation::effectiveNotMesh(s.pNotMeshSecond)},
+            {QStringLiteral("histogram"), histogram},
+            {QStringLiteral("rotations"), table},
+            {QStringLiteral("mean_deg"), r.meanDeg},
+            {QStringLiteral("rotation_90pct_deg"), p90},
+            {QStringLiteral("attempts_23_deg_or_more"), static_cast<qint64>(r.beyondThesisCounter)}});
         return kExitOk;
     }
     out.text(QStringLiteral(
@@ -89,22 +134,12 @@ int MeshSimCommand::run(const QCommandLineParser &parser, const QStringList &pos
                  .arg(sim::MeshingSimulation::effectiveNotMesh(s.pNotMeshSecond))
                  .arg(s.seed));
     out.text(QStringLiteral("rotation  attempts  expected   cumulative"));
-    std::int64_t cumulative = 0;
-    int p90 = -1;
-    for (std::size_t k = 0; k < r.histogram.size(); ++k) {
-        cumulative += r.histogram[k];
-        const double frac = static_cast<double>(cumulative) / static_cast<double>(s.attempts);
-        if (p90 < 0 && frac >= 0.9)
-            p90 = static_cast<int>(k);
-        const double expected
-            = sim::MeshingSimulation::probability(static_cast<int>(k), s.pNotMeshFirst, s.pNotMeshSecond)
-            * s.attempts;
+    for (std::size_t k = 0; k < r.histogram.size(); ++k)
         out.text(QStringLiteral("%1°  %2  %3  %4%")
                      .arg(k, 7)
                      .arg(r.histogram[k], 8)
-                     .arg(expected, 9, 'f', 1)
-                     .arg(100.0 * frac, 9, 'f', 2));
-    }
+                     .arg(rows[k].expected, 9, 'f', 1)
+                     .arg(rows[k].cumulativePct, 9, 'f', 2));
     out.text(
         QStringLiteral("mean %1°, 90% of attempts within 0 to %2° (Fig. 7.2's 'maximum rotation range'), "
                        "%3 attempt(s) at 23° or more (G2's count[23] drops them)")

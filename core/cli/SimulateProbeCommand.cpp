@@ -134,14 +134,24 @@ int SimulateProbeCommand::run(const QCommandLineParser &parser, const QStringLis
     const QString kind = sim::contactKindName(s.kind);
 
     if (out.json()) {
+        // Every figure of the text below, in the units the text prints them in (named in the
+        // key, as the options are); the wrench in N and N·m.
         QJsonObject wrench;
         for (std::size_t i = 0; i < calibration::Wrench::kAxes; ++i)
             wrench.insert(QString::fromLatin1(calibration::Wrench::kAxisNames[i]), w.v[i]);
-        out.document(QJsonObject {{QStringLiteral("wrench"), wrench},
+        out.document(QJsonObject {{QStringLiteral("part"), config.part.name},
+                                  {QStringLiteral("pose"),
+                                   QJsonObject {{QStringLiteral("x_mm"), *x},
+                                                {QStringLiteral("y_mm"), *y},
+                                                {QStringLiteral("theta_deg"), *t},
+                                                {QStringLiteral("depth_mm"), *d}}},
+                                  {QStringLiteral("wrench"), wrench},
                                   {QStringLiteral("contact"), kind},
                                   {QStringLiteral("pcd"),
                                    QJsonObject {{QStringLiteral("lateral_mm"), lateralMm},
                                                 {QStringLiteral("tilt_deg"), tiltDeg},
+                                                {QStringLiteral("axial_mm"), toMm(s.axialM)},
+                                                {QStringLiteral("torsion_deg"), toDeg(s.torsionRad)},
                                                 {QStringLiteral("dislocated"), cell.dislocated()}}}});
     } else {
         out.text(QStringLiteral("part:      %1").arg(config.part.name));

@@ -2,9 +2,11 @@
 // the contact properties for both parts, and the usage errors (exit 2).
 #include "tests/support/ProgramRun.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <cmath>
@@ -40,7 +42,8 @@ private Q_SLOTS:
     {
         const QJsonObject o = probe(0.0, 0.0, 0.0, -2.0, QStringLiteral("spline"), true);
         QCOMPARE(o.keys(),
-                 (QStringList {QStringLiteral("contact"), QStringLiteral("pcd"), QStringLiteral("wrench")}));
+                 (QStringList {QStringLiteral("contact"), QStringLiteral("part"), QStringLiteral("pcd"),
+                               QStringLiteral("pose"), QStringLiteral("wrench")}));
         const QJsonObject w = o.value(QStringLiteral("wrench")).toObject();
         for (const char *axis : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
             QVERIFY2(w.value(QLatin1String(axis)).isDouble(), axis);
@@ -127,7 +130,11 @@ private Q_SLOTS:
                            QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-        QCOMPARE(o.keys(), QStringList {QStringLiteral("histogram")});
+        QCOMPARE(
+            o.keys(),
+            (QStringList {"attempts", "attempts_23_deg_or_more", "direction", "effective_p_first",
+                          "effective_p_second", "histogram", "mean_deg", "p_first", "p_second",
+                          "rotation_90pct_deg", "rotations", "seed", "threshold_first", "threshold_second"}));
         const QJsonObject h = o.value(QStringLiteral("histogram")).toObject();
         qint64 total = 0;
         for (auto it = h.begin(); it != h.end(); ++it)
@@ -142,6 +149,125 @@ private Q_SLOTS:
                    QStringLiteral("--p-second=0.70"), QStringLiteral("--attempts=39000"),
                    QStringLiteral("--direction=cw"), QStringLiteral("--seed=7"), QStringLiteral("--json")});
         QCOMPARE(again.out, r.out);
+    }
+
+    /// The JSON carries every figure the text prints, and the same values (to the text's digits).
+    void probeJsonCarriesEveryFigureOfTheText_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("free, spline")
+            << QStringList {"--x-mm=0", "--y-mm=0", "--theta-deg=0", "--depth-mm=-2"};
+        QTest::newRow("on the face, phased")
+            << QStringList {"--x-mm=0.5", "--y-mm=-0.25", "--theta-deg=2", "--depth-mm=2"};
+        QTest::newRow("chamfer, plain, tilted") << QStringList {
+            "--x-mm=0", "--y-mm=-0.6", "--theta-deg=0", "--depth-mm=0.8", "--part=plain", "--tilt-deg=1"};
+    }
+    void probeJsonCarriesEveryFigureOfTheText()
+    {
+        QFETCH(QStringList, args);
+        const QStringList base = QStringList {"simulate", "probe", "--no-noise"} + args;
+        const Run text = cli(base);
+        const Run json = cli(base + QStringList {"--json"});
+        QCOMPARE(text.exitCode, 0);
+        QCOMPARE(json.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(json.out).object();
+        const QString t = QString::fromUtf8(text.out);
+        const auto figures = [&t](const QString &pattern) {
+            const QRegularExpressionMatch m = QRegularExpression(pattern).match(t);
+            QStringList out;
+            for (int i = 1; i <= m.lastCapturedIndex(); ++i)
+                out << m.captured(i);
+            return out;
+        };
+        // Equal to the digits the text prints: within half a unit of its last digit.
+        const auto same = [](const QString &printed, double value) {
+            const qsizetype dot = printed.indexOf(QLatin1Char('.'));
+            const int decimals = dot < 0 ? 0 : int(printed.size() - dot - 1);
+            return std::abs(printed.toDouble() - value) <= 0.5 * std::pow(10.0, -decimals) + 1e-12;
+        };
+        const QString num = QStringLiteral("(-?[0-9.]+)");
+
+        QCOMPARE(figures(QStringLiteral("part: +(.+)\n")).value(0), o.value("part").toString());
+        QCOMPARE(figures(QStringLiteral("contact: +(\\S+)")).value(0), o.value("contact").toString());
+        const QJsonObject pose = o.value("pose").toObject();
+        const QStringList p
+            = figures(QStringLiteral("pose: +x %1 mm, y %1 mm, phase %1°, depth %1 mm").arg(num));
+        QCOMPARE(p.size(), 4);
+        const QStringList poseKeys {"x_mm", "y_mm", "theta_deg", "depth_mm"};
+        for (int i = 0; i < 4; ++i)
+            QVERIFY2(same(p[i], pose.value(poseKeys[i]).toDouble()), qPrintable(poseKeys[i]));
+        const QJsonObject w = o.value("wrench").toObject();
+        const QStringList f = figures(QStringLiteral("force: +Fx +%1 +Fy +%1 +Fz +%1 N").arg(num));
+        const QStringList m = figures(QStringLiteral("moment: +Mx +%1 +My +%1 +Mz +%1 N·m").arg(num));
+        QCOMPARE(f.size() + m.size(), 6);
+        const QStringList axes {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+        for (int i = 0; i < 6; ++i)
+            QVERIFY2(same((f + m)[i], w.value(axes[i]).toDouble()), qPrintable(axes[i] + t));
+        const QJsonObject pcd = o.value("pcd").toObject();
+        const QStringList c
+            = figures(QStringLiteral("PCD: +lateral %1 mm, tilt %1°, axial %1 mm, torsion %1°(, DISLOCATED)?")
+                          .arg(num));
+        QVERIFY2(c.size() >= 4, qPrintable(t));
+        const QStringList pcdKeys {"lateral_mm", "tilt_deg", "axial_mm", "torsion_deg"};
+        for (int i = 0; i < 4; ++i)
+            QVERIFY2(same(c[i], pcd.value(pcdKeys[i]).toDouble()), qPrintable(pcdKeys[i]));
+        QCOMPARE(pcd.value("dislocated").toBool(), c.size() > 4 && !c[4].isEmpty());
+    }
+
+    void meshSimJsonCarriesEveryFigureOfTheText()
+    {
+        const QStringList base {"mesh-sim",        "--p-first=0.9",   "--p-second=0.6",
+                                "--attempts=5000", "--direction=ccw", "--seed=3"};
+        const Run text = cli(base);
+        const Run json = cli(base + QStringList {"--json"});
+        QCOMPARE(text.exitCode, 0);
+        QCOMPARE(json.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(json.out).object();
+        const QString t = QString::fromUtf8(text.out);
+        const QRegularExpressionMatch head
+            = QRegularExpression(QStringLiteral("(\\d+) attempts, (\\w+), P\\(not mesh\\) first ([0-9.]+) "
+                                                "\\(rule: random\\(100\\) > (\\d+), "
+                                                "effective ([0-9.]+)\\), later ([0-9.]+) \\(> (\\d+), "
+                                                "effective ([0-9.]+)\\), seed (\\d+)"))
+                  .match(t);
+        QVERIFY2(head.hasMatch(), qPrintable(t));
+        QCOMPARE(head.captured(1).toLongLong(), o.value("attempts").toInteger());
+        QCOMPARE(head.captured(2), o.value("direction").toString());
+        QCOMPARE(head.captured(3).toDouble(), o.value("p_first").toDouble());
+        QCOMPARE(head.captured(4).toInt(), o.value("threshold_first").toInt());
+        QVERIFY(std::abs(head.captured(5).toDouble() - o.value("effective_p_first").toDouble()) < 1e-6);
+        QCOMPARE(head.captured(6).toDouble(), o.value("p_second").toDouble());
+        QCOMPARE(head.captured(7).toInt(), o.value("threshold_second").toInt());
+        QVERIFY(std::abs(head.captured(8).toDouble() - o.value("effective_p_second").toDouble()) < 1e-6);
+        QCOMPARE(head.captured(9), o.value("seed").toString());
+
+        const QJsonArray rotations = o.value("rotations").toArray();
+        const QJsonObject histogram = o.value("histogram").toObject();
+        QRegularExpressionMatchIterator rows
+            = QRegularExpression(QStringLiteral("(?m)^ *(\\d+)° +(\\d+) +([0-9.]+) +([0-9.]+)%$"))
+                  .globalMatch(t);
+        int n = 0;
+        for (; rows.hasNext(); ++n) {
+            const QRegularExpressionMatch row = rows.next();
+            QVERIFY(n < rotations.size());
+            const QJsonObject r = rotations.at(n).toObject();
+            QCOMPARE(row.captured(1).toInt(), r.value("rotation_deg").toInt());
+            QCOMPARE(row.captured(2).toLongLong(), r.value("attempts").toInteger());
+            QCOMPARE(histogram.value(row.captured(1)).toInteger(), r.value("attempts").toInteger());
+            QVERIFY(std::abs(row.captured(3).toDouble() - r.value("expected").toDouble()) <= 0.05 + 1e-9);
+            QVERIFY(std::abs(row.captured(4).toDouble() - r.value("cumulative_pct").toDouble())
+                    <= 0.005 + 1e-9);
+        }
+        QVERIFY(n > 0);
+        QCOMPARE(n, rotations.size());
+        const QRegularExpressionMatch tail
+            = QRegularExpression(QStringLiteral("mean ([0-9.]+)°, 90% of attempts within 0 to (-?\\d+)°.*, "
+                                                "(\\d+) attempt\\(s\\) at 23°"))
+                  .match(t);
+        QVERIFY2(tail.hasMatch(), qPrintable(t));
+        QVERIFY(std::abs(tail.captured(1).toDouble() - o.value("mean_deg").toDouble()) <= 0.005 + 1e-9);
+        QCOMPARE(tail.captured(2).toInt(), o.value("rotation_90pct_deg").toInt());
+        QCOMPARE(tail.captured(3).toLongLong(), o.value("attempts_23_deg_or_more").toInteger());
     }
 
     void meshSimRefusesBadArguments_data()
