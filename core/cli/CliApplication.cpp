@@ -8,6 +8,32 @@
 
 namespace sc::core::cli {
 
+namespace {
+
+/**
+ * The command's usage line, "Usage: splinecell-cli calibrate check [options] LOADING.csv".
+ * QCommandLineParser starts its own with the program's argv[0] (a path, or nothing at all), not
+ * with the command words; the options and positional arguments after it are right.
+ */
+QString usageLine(const QCommandLineParser &parser, const QString &name)
+{
+    const QString help = parser.helpText();
+    const QString first = help.left(help.indexOf(QLatin1Char('\n')));
+    const qsizetype options = first.indexOf(QLatin1String(" [options]"));
+    return QStringLiteral("Usage: splinecell-cli ") + name
+        + (options >= 0 ? first.mid(options) : QStringLiteral(" [options]"));
+}
+
+/// The command's --help text, starting with usageLine.
+QString helpText(const QCommandLineParser &parser, const QString &name)
+{
+    const QString help = parser.helpText();
+    const qsizetype eol = help.indexOf(QLatin1Char('\n'));
+    return usageLine(parser, name) + (eol >= 0 ? help.mid(eol) : QStringLiteral("\n"));
+}
+
+} // namespace
+
 CliApplication::CliApplication(std::vector<std::unique_ptr<Command>> commands)
     : m_commands(std::move(commands))
 { }
@@ -95,15 +121,19 @@ int CliApplication::run(const QStringList &arguments, CliOutput &out)
         // Asked for JSON, a usage error still gets its document.
         out.setJson(args.mid(wordCount).contains(QStringLiteral("--json")));
         out.error(QStringLiteral("%1: %2 (see 'splinecell-cli %1 --help')").arg(name, parser.errorText()));
+        out.progress(usageLine(parser, name) + QLatin1Char('\n'));
         out.finish(kExitUsage);
         return kExitUsage;
     }
     if (parser.isSet(help)) {
-        std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
+        std::fputs(helpText(parser, name).toLocal8Bit().constData(), stdout);
         return kExitOk;
     }
     out.setJson(parser.isSet(json));
     const int code = command->run(parser, parser.positionalArguments(), out);
+    // Every usage error, the command's own included, ends with how the command is called.
+    if (code == kExitUsage)
+        out.progress(usageLine(parser, name) + QLatin1Char('\n'));
     out.finish(code);
     return code;
 }

@@ -72,6 +72,79 @@ private Q_SLOTS:
         QVERIFY2(QString::fromUtf8(r.err).contains(stderrContains), r.err.constData());
     }
 
+    /// --help and usage errors name the command: "Usage: splinecell-cli calibrate check …".
+    void usageNamesTheCommand_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("usage"); // the whole usage line
+        QTest::newRow("help, one positional")
+            << QStringList {"calibrate", "check", "--help"} << 0
+            << "Usage: splinecell-cli calibrate check [options] LOADING.csv";
+        QTest::newRow("help, two positionals") << QStringList {"profile", "diff", "--help"} << 0
+                                               << "Usage: splinecell-cli profile diff [options] A B";
+        QTest::newRow("help, no positional")
+            << QStringList {"db", "check", "-h"} << 0 << "Usage: splinecell-cli db check [options]";
+        QTest::newRow("one word") << QStringList {"mesh-sim", "--help"} << 0
+                                  << "Usage: splinecell-cli mesh-sim [options]";
+        QTest::newRow("the command's own usage error")
+            << QStringList {"calibrate", "check"} << 2
+            << "Usage: splinecell-cli calibrate check [options] LOADING.csv";
+        QTest::newRow("unknown option")
+            << QStringList {"db", "check", "--nope"} << 2 << "Usage: splinecell-cli db check [options]";
+        QTest::newRow("missing option")
+            << QStringList {"mesh-sim", "--p-first=0.9"} << 2 << "Usage: splinecell-cli mesh-sim [options]";
+        QTest::newRow("usage error with --json") << QStringList {"profile", "diff", "only-one", "--json"} << 2
+                                                 << "Usage: splinecell-cli profile diff [options] A B";
+    }
+    void usageNamesTheCommand()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        QFETCH(QString, usage);
+        const Run r = cli(args);
+        QCOMPARE(r.exitCode, exitCode);
+        // Help on stdout, a usage error's usage on stderr (stdout holds only the JSON, if asked).
+        const QByteArray &stream = exitCode == 0 ? r.out : r.err;
+        const QList<QByteArray> lines = stream.split('\n');
+        QVERIFY2(lines.contains(usage.toUtf8()), stream.constData());
+        if (exitCode == 0)
+            QCOMPARE(QString::fromUtf8(lines.first()), usage);
+        if (args.contains(QStringLiteral("--json"))) {
+            const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+            QCOMPARE(o.value(QStringLiteral("exit_code")).toInt(), 2);
+            QVERIFY(!r.out.contains("Usage:"));
+        }
+    }
+
+    /// Every command of the list: its --help starts with its own words.
+    void everyCommandsHelpNamesIt()
+    {
+        const Run list = cli({QStringLiteral("--help")});
+        QCOMPARE(list.exitCode, 0);
+        QStringList commands;
+        bool inList = false;
+        for (const QString &line : QString::fromUtf8(list.out).split(QLatin1Char('\n'))) {
+            if (line == QLatin1String("Commands:")) {
+                inList = true;
+                continue;
+            }
+            if (inList && line.isEmpty())
+                break;
+            if (inList)
+                commands << line.trimmed().section(QStringLiteral("  "), 0, 0);
+        }
+        QVERIFY(commands.size() > 20);
+        for (const QString &command : commands) {
+            const Run r = cli(command.split(QLatin1Char(' ')) + QStringList {QStringLiteral("--help")});
+            QCOMPARE(r.exitCode, 0);
+            const QString first = QString::fromUtf8(r.out.left(r.out.indexOf('\n')));
+            QVERIFY2(first.startsWith(QStringLiteral("Usage: splinecell-cli ") + command
+                                      + QStringLiteral(" [options]")),
+                     qPrintable(command + QStringLiteral(": ") + first));
+        }
+    }
+
     void dbCheckCreatesAndReportsJson()
     {
         QTemporaryDir dir;
