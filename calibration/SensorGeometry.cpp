@@ -10,7 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace sc::calibration {
 
@@ -50,6 +52,12 @@ Expected<Eigen::Vector3d> point(const QJsonValue &v, double toMetre, const QStri
             return makeError(QStringLiteral("coordinate %1 is not a finite number").arg(i + 1), source, 0,
                              field);
         p(i) = a.at(i).toDouble() * toMetre;
+        if (!(std::abs(p(i)) <= SensorGeometry::kMaxCoordinateM))
+            return makeError(QStringLiteral("coordinate %1 is %2 m from the sensor origin, beyond ±%3 m")
+                                 .arg(i + 1)
+                                 .arg(p(i), 0, 'g', 6)
+                                 .arg(SensorGeometry::kMaxCoordinateM, 0, 'g', 3),
+                             source, 0, field);
     }
     return p;
 }
@@ -97,7 +105,13 @@ Expected<SensorGeometry> SensorGeometry::fromPoints(const Points &top, const Poi
         if (!top[i].allFinite() || !base[i].allFinite())
             return makeError(
                 QStringLiteral("rod %1 has a coordinate that is not a finite number").arg(i + 1));
-        if ((top[i] - base[i]).norm() < 1e-9)
+        if (!(top[i].cwiseAbs().maxCoeff() <= kMaxCoordinateM)
+            || !(base[i].cwiseAbs().maxCoeff() <= kMaxCoordinateM))
+            return makeError(QStringLiteral("rod %1 has a coordinate beyond ±%2 m from the sensor origin")
+                                 .arg(i + 1)
+                                 .arg(kMaxCoordinateM, 0, 'g', 3));
+        // stableNorm: the plain norm squares the components and overflows for huge ones.
+        if ((top[i] - base[i]).stableNorm() < 1e-9)
             return makeError(
                 QStringLiteral("rod %1 has zero length (top and base points coincide)").arg(i + 1));
     }
@@ -109,13 +123,13 @@ Expected<SensorGeometry> SensorGeometry::fromPoints(const Points &top, const Poi
 Eigen::Vector3d SensorGeometry::direction(int i) const
 {
     const std::size_t k = static_cast<std::size_t>(i);
-    return (m_top[k] - m_base[k]).normalized();
+    return (m_top[k] - m_base[k]).stableNormalized();
 }
 
 double SensorGeometry::rodLength(int i) const
 {
     const std::size_t k = static_cast<std::size_t>(i);
-    return (m_top[k] - m_base[k]).norm();
+    return (m_top[k] - m_base[k]).stableNorm();
 }
 
 double SensorGeometry::impliedRodLengthM() const
@@ -138,10 +152,7 @@ double SensorGeometry::impliedRodAngleRad() const
 
 Expected<SensorGeometry> SensorGeometry::fromJsonFile(const QString &path)
 {
-    auto object = JsonFile::readObject(path);
-    if (!object)
-        return object.error();
-    return fromJson(*object, path);
+    return JsonFile::read(path, &SensorGeometry::fromJson);
 }
 
 Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QString &source)
@@ -149,6 +160,18 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
     if (o.value(QStringLiteral("format")).toString() != kFormat)
         return makeError(QStringLiteral("is not a sensor geometry (expected \"%1\")").arg(kFormat), source, 0,
                          QStringLiteral("format"));
+    // "version" is the document format's (toJson writes 1), not the sensor's: the version-2
+    // sensor's file is a version-1 document.
+    if (!o.contains(QStringLiteral("version")))
+        return makeError(QStringLiteral("missing (the document format version, 1)"), source, 0,
+                         QStringLiteral("version"));
+    if (const QJsonValue version = o.value(QStringLiteral("version"));
+        !version.isDouble() || version.toDouble() != kFormatVersion)
+        return makeError(QStringLiteral("%1 is not a geometry format this build reads (it reads version %2)")
+                             .arg(version.isDouble() ? QString::number(version.toDouble())
+                                                     : QStringLiteral("a non-number"))
+                             .arg(kFormatVersion),
+                         source, 0, QStringLiteral("version"));
     const QString unit = o.value(QStringLiteral("length_unit")).toString();
     const auto toMetre = units::lengthFactorToMetre(unit);
     if (!toMetre)
@@ -186,11 +209,46 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
         tp.heightM = *h * *toMetre;
         tp.offsetM = *d * *toMetre;
         tp.rodLengthM = *l * *toMetre;
+        const std::array<std::pair<double, const char *>, 4> lengths {
+            {{tp.radiusM, "R"}, {tp.heightM, "H"}, {tp.offsetM, "d"}, {tp.rodLengthM, "L"}}};
+        for (const auto &[metres, key] : lengths)
+            if (!(metres <= kMaxCoordinateM))
+                return makeError(QStringLiteral("%1 m is beyond the %2 m a sensor dimension may be")
+                                     .arg(metres, 0, 'g', 6)
+                                     .arg(kMaxCoordinateM, 0, 'g', 3),
+                                 source, 0, pre + QLatin1Char('.') + QLatin1String(key));
         tp.rodAngleRad = units::deg(*a);
         if (tp.radiusM - 2.0 * tp.offsetM <= 0.0)
             return makeError(QStringLiteral("R - 2d must be positive (the rods' horizontal projection)"),
                              source, 0, QStringLiteral("parameters.d"));
         g = fromParameters(tp);
+        // L and the rod angle are printed alongside R, H, d, which alone place the rods: a
+        // typing error in one of the five shows as rods that do not have the printed length or
+        // angle. The tolerances admit the thesis' own rounding (version 1: 102.74 mm / 75.3°
+        // against the printed 103 mm / 74.8°).
+        for (int i = 0; i < kElements; ++i) {
+            const double length = g.rodLength(i);
+            if (std::abs(length - tp.rodLengthM) > kRodLengthTolerance * tp.rodLengthM)
+                return makeError(
+                    QStringLiteral("rod %1 is %2 %3 long between its attachment points (from R, H "
+                                   "and d), but L is %4 %3: more than %5 % apart")
+                        .arg(i + 1)
+                        .arg(length / *toMetre, 0, 'g', 5)
+                        .arg(unit)
+                        .arg(*l)
+                        .arg(100.0 * kRodLengthTolerance),
+                    source, 0, pre + QStringLiteral(".L"));
+            const Eigen::Vector3d u = g.direction(i);
+            const double angleDeg = units::toDeg(std::atan2(std::abs(u.z()), std::hypot(u.x(), u.y())));
+            if (std::abs(angleDeg - *a) > kRodAngleToleranceDeg)
+                return makeError(QStringLiteral("rod %1 leans at %2° from the plate plane (from R, H and d), "
+                                                "but rod_angle_deg is %3°: more than %4° apart")
+                                     .arg(i + 1)
+                                     .arg(angleDeg, 0, 'f', 2)
+                                     .arg(*a)
+                                     .arg(kRodAngleToleranceDeg),
+                                 source, 0, pre + QStringLiteral(".rod_angle_deg"));
+        }
     } else {
         const QJsonValue rodsValue = o.value(QStringLiteral("rods"));
         if (!rodsValue.isArray() || rodsValue.toArray().size() != kElements)
@@ -250,7 +308,7 @@ Expected<SensorGeometry> SensorGeometry::fromJson(const QJsonObject &o, const QS
 QJsonObject SensorGeometry::toJson() const
 {
     QJsonObject o {{QStringLiteral("format"), kFormat},
-                   {QStringLiteral("version"), 1},
+                   {QStringLiteral("version"), kFormatVersion},
                    {QStringLiteral("name"), m_name},
                    {QStringLiteral("source"), m_source},
                    {QStringLiteral("length_unit"), QStringLiteral("mm")}};
