@@ -19,7 +19,7 @@ void CancelToken::clear()
     m_cancelled.store(false, std::memory_order_release);
 }
 
-bool CancelToken::waitFor(int ms)
+bool CancelToken::waitFor(int ms) const
 {
     std::unique_lock lock(m_mutex);
     return m_wake.wait_for(lock, std::chrono::milliseconds(ms), [this] { return isCancelled(); });

@@ -22,13 +22,16 @@ public:
     /// @brief Clears the flag; thread-safe.
     void clear();
     bool isCancelled() const { return m_cancelled.load(std::memory_order_acquire); }
-    /// @brief Waits up to @p ms milliseconds or until cancelled; returns true when cancelled.
-    bool waitFor(int ms);
+    /// @brief Waits up to @p ms milliseconds or until cancelled; returns true when cancelled
+    /// (at once, without waiting, when the flag is set already). Const: a holder that may only
+    /// observe the token (SafeRetract, the controller) may still pace on it.
+    bool waitFor(int ms) const;
 
 private:
     std::atomic<bool> m_cancelled {false};
-    std::mutex m_mutex;
-    std::condition_variable m_wake;
+    // The wait machinery is not the token's state: mutable so that waitFor() can be const.
+    mutable std::mutex m_mutex;
+    mutable std::condition_variable m_wake;
 };
 
 } // namespace sc::core::device

@@ -8,7 +8,6 @@
 #include "core/learning/LevelWeights.h"
 
 #include <QElapsedTimer>
-#include <QThread>
 
 #include <algorithm>
 #include <optional>
@@ -34,11 +33,14 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
     // that comes back may first answer polls it owes, and a move can fail on the rest of that
     // burst: every step is tried again until the wait is over (moves are absolute, so repeating
     // one is harmless).
+    // Without a token of the caller's, the pause between tries waits on one nobody cancels.
+    const device::CancelToken never;
+    const device::CancelToken &eStop = cancel ? *cancel : never;
     QElapsedTimer clock;
     clock.start();
     std::optional<cell::Pose> up;
     while (!up && clock.elapsed() < waitMs) {
-        if (cancel && cancel->isCancelled()) {
+        if (eStop.isCancelled()) {
             record.abortReason += notRetractedNote();
             return false;
         }
@@ -52,8 +54,13 @@ bool SafeRetract::afterLinkFailure(learning::AssemblyRecord &record, cell::Robot
             if (robot.moveTo(target))
                 up = target;
         }
-        if (!up && clock.elapsed() - tried < kRetryMs)
-            QThread::msleep(kRetryMs); // an unplugged port fails at once: do not spin on it
+        // An unplugged port fails at once: do not spin on it. The pause is a wait on the e-stop
+        // token, not a sleep, so an e-stop raised during it ends the retract at once rather
+        // than after the rest of the pause.
+        if (!up && clock.elapsed() - tried < kRetryMs && eStop.waitFor(kRetryMs)) {
+            record.abortReason += notRetractedNote();
+            return false;
+        }
     }
     if (!up) {
         // The record (JSON, database, panels) must not read like the endings that were retracted.

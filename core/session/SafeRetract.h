@@ -32,7 +32,9 @@ class SafeRetract
 {
 public:
     static constexpr int kWaitMs = 10000; ///< a controller silent for 10 s is dead: leave it to the operator
-    static constexpr int kRetryMs = 100; ///< pause after a try that failed at once (a closed port)
+    /// Pause after a try that failed at once (a closed port); a wait on the e-stop token, which
+    /// ends it at once.
+    static constexpr int kRetryMs = 100;
 
     /// @brief What afterLinkFailure() appends to the abort reason when the shaft could not be
     /// retracted.

@@ -1,14 +1,18 @@
 // SafeRetract after a link failure: a robot silent for a few calls and then back gets the shaft
 // retracted to the approach height and the move recorded, a move that fails as it comes back
 // is tried again; a robot that never answers is given
-// up on within the bound; an assembly that ended otherwise, or retracted already, is left alone.
+// up on within the bound; an e-stop ends the wait at once, also during the pause between two
+// tries; an assembly that ended otherwise, or retracted already, is left alone.
 #include "core/assembly/AssemblyController.h"
 #include "core/assembly/ForceReader.h"
 #include "core/cell/RobotLink.h"
+#include "core/device/CancelToken.h"
 #include "core/session/SafeRetract.h"
 #include "core/sim/ThesisSensor.h"
 
 #include <QTest>
+
+#include <functional>
 
 using namespace sc;
 using core::learning::MoveOutcome;
@@ -29,6 +33,8 @@ public:
     calibration::Expected<core::cell::Pose> where() override
     {
         ++m_wheres;
+        if (m_onWhere)
+            m_onWhere();
         if (m_silent < 0 || m_calls++ < m_silent)
             return calibration::makeError(QStringLiteral("no answer to 'where' within 1000 ms"));
         return m_pose;
@@ -49,6 +55,7 @@ public:
     int m_moves = 0;
     int m_failMoves = 0; ///< moves that fail before one goes through
     int m_wheres = 0; ///< every 'where' asked, answered or not
+    std::function<void()> m_onWhere; ///< called at every 'where' (an e-stop raised mid-try)
 
 private:
     int m_silent; ///< < 0: never answers
@@ -135,6 +142,42 @@ private Q_SLOTS:
         QVERIFY2(rec.abortReason.endsWith(core::session::SafeRetract::notRetractedNote()),
                  qPrintable(rec.abortReason));
         QVERIFY(rec.abortReason.contains(QStringLiteral("make the cell safe by hand")));
+    }
+
+    void eStopBeforeTheWaitTriesNothing()
+    {
+        FlakyRobot robot(-1);
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        core::device::CancelToken eStop;
+        eStop.cancel();
+        QVERIFY(!core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {},
+                                                              core::session::SafeRetract::kWaitMs, &eStop));
+        QCOMPARE(robot.m_wheres, 0);
+        QCOMPARE(robot.m_moves, 0);
+        QVERIFY(rec.abortReason.endsWith(core::session::SafeRetract::notRetractedNote()));
+    }
+
+    void eStopDuringTheRetryPauseEndsTheWait()
+    {
+        // A dead robot, and the e-stop raised during the first try: the pause after that try
+        // waits on the token, which is set, so it returns cancelled and no second try is made,
+        // although the wait has an hour left. (That a wait on a cancelled token returns without
+        // waiting is tst_canceltoken's, on waitFor()'s return value.)
+        constexpr int kHourMs = 3600 * 1000;
+        FlakyRobot robot(-1);
+        QuietSensor sensor;
+        core::assembly::ForceReader forces(sensor, *core::sim::ThesisSensor::chain());
+        core::learning::AssemblyRecord rec = failedOnTheLink();
+        core::device::CancelToken eStop;
+        robot.m_onWhere = [&eStop] { eStop.cancel(); };
+        QVERIFY(!core::session::SafeRetract::afterLinkFailure(rec, robot, forces, {}, {}, kHourMs, &eStop));
+        QCOMPARE(robot.m_wheres, 1); // one try: 'where' failed, so it was not asked twice
+        QCOMPARE(robot.m_moves, 0);
+        QCOMPARE(rec.moves.size(), std::size_t(1));
+        QVERIFY2(rec.abortReason.endsWith(core::session::SafeRetract::notRetractedNote()),
+                 qPrintable(rec.abortReason));
     }
 
     void leavesOtherEndingsAlone_data()
