@@ -1,10 +1,11 @@
 #include "core/live/CsvRecorder.h"
 
 #include <QDateTime>
+#include <QDeadlineTimer>
 #include <QFile>
+#include <QThread>
 
 #include <charconv>
-#include <chrono>
 
 namespace sc::core::live {
 
@@ -36,11 +37,24 @@ CsvRecorder::CsvRecorder(std::shared_ptr<const WrenchBuffer> buffer)
 CsvRecorder::CsvRecorder(std::shared_ptr<const WrenchBuffer> buffer, Options options)
     : m_buffer(std::move(buffer))
     , m_options(options)
+    , m_shared(std::make_shared<CsvRecorderWorker::Shared>())
 { }
 
 CsvRecorder::~CsvRecorder()
 {
-    stop();
+    (void)stop();
+    if (!m_thread)
+        return;
+    // The wait gave up (a disk that does not answer). Destroying a running QThread is fatal, and
+    // waiting longer would hang the caller; the worker owns what it touches and deletes itself on
+    // finished(), so the thread object is handed to its own finished() too. That deletion runs
+    // in this thread's event loop; without one (or should the thread finish between the wait
+    // and the connect, and isFinished() not yet say so) the QThread object alone is leaked —
+    // not the file, the buffer or the worker.
+    QThread *thread = m_thread.release();
+    QObject::connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+    if (thread->isFinished())
+        delete thread; // a deleteLater it may have queued meanwhile goes with it
 }
 
 QByteArray CsvRecorder::columnLine()
@@ -68,9 +82,12 @@ void CsvRecorder::appendRow(QByteArray &out, const WrenchSample &s)
 Expected<void> CsvRecorder::start(const QString &path, const QString &note)
 {
     if (isRecording())
-        return makeError(QStringLiteral("a recording to %1 is running already").arg(m_stats.path), path);
-    if (m_thread.joinable())
-        m_thread.join();
+        return makeError(QStringLiteral("a recording to %1 is running already").arg(stats().path), path);
+    // A recording whose stop() gave up has closed its file since (it is not recording): its
+    // thread is at most quitting, and must have ended before its QThread is destroyed.
+    if (m_thread && !m_thread->wait(QDeadlineTimer(kStopWaitMs)))
+        return makeError(QStringLiteral("the previous recording's thread has not ended"), path);
+    m_thread.reset();
     if (!m_buffer)
         return makeError(QStringLiteral("no stream to record"), path);
     if (path.isEmpty())
@@ -93,119 +110,57 @@ Expected<void> CsvRecorder::start(const QString &path, const QString &note)
         return makeError(QStringLiteral("cannot write the recording file: %1").arg(file->errorString()),
                          path);
 
-    m_file = std::move(file);
-    m_nextIndex = m_options.fromOldest ? m_buffer->totalPushed() - m_buffer->size() : m_buffer->totalPushed();
-    m_haveSequence = false;
-    {
-        const std::lock_guard lock(m_mutex);
-        m_stats = RecorderStats {};
-        m_stats.path = path;
-        m_stats.recording = true;
-        m_stats.bytesWritten = header.size();
-        m_stopRequested = false;
-    }
-    m_thread = std::thread([this] { run(); });
+    const std::uint64_t first
+        = m_options.fromOldest ? m_buffer->totalPushed() - m_buffer->size() : m_buffer->totalPushed();
+    // A fresh share of counts: a worker that outlived an earlier stop() keeps its own.
+    m_shared = std::make_shared<CsvRecorderWorker::Shared>();
+    m_shared->stats.path = path;
+    m_shared->stats.recording = true;
+    m_shared->stats.bytesWritten = header.size();
+    auto thread = std::make_unique<QThread>();
+    thread->setObjectName(QStringLiteral("CsvRecorder"));
+    auto *worker
+        = new CsvRecorderWorker(m_buffer, std::move(file), first, m_options.pollIntervalMs, m_shared);
+    worker->moveToThread(thread.get());
+    QObject::connect(thread.get(), &QThread::started, worker, &CsvRecorderWorker::begin);
+    QObject::connect(thread.get(), &QThread::finished, worker, &QObject::deleteLater);
+    m_thread = std::move(thread);
+    m_worker = worker;
+    m_thread->start();
     return {};
 }
 
 bool CsvRecorder::isRecording() const
 {
-    const std::lock_guard lock(m_mutex);
-    return m_stats.recording;
+    const std::lock_guard lock(m_shared->mutex);
+    return m_shared->stats.recording;
 }
 
 RecorderStats CsvRecorder::stats() const
 {
-    const std::lock_guard lock(m_mutex);
-    return m_stats;
-}
-
-void CsvRecorder::run()
-{
-    for (;;) {
-        if (!drainOnce())
-            return;
-        std::unique_lock lock(m_mutex);
-        if (m_wake.wait_for(lock, std::chrono::milliseconds(m_options.pollIntervalMs),
-                            [this] { return m_stopRequested; }))
-            break;
-    }
-    drainOnce(); // everything pushed before stop() was called
-}
-
-bool CsvRecorder::drainOnce()
-{
-    std::uint64_t next = 0;
-    std::uint64_t missed = 0;
-    const std::vector<WrenchSample> samples = m_buffer->readFrom(m_nextIndex, next, &missed);
-    m_nextIndex = next;
-    if (samples.empty() && missed == 0)
-        return true;
-    m_chunk.clear();
-    std::uint64_t gaps = 0;
-    for (const WrenchSample &s : samples) {
-        if (m_haveSequence && s.sequence != m_lastSequence + 1u)
-            ++gaps;
-        m_haveSequence = true;
-        m_lastSequence = s.sequence;
-        appendRow(m_chunk, s);
-    }
-    if (!m_chunk.isEmpty() && m_file->write(m_chunk) != m_chunk.size()) {
-        fail(QStringLiteral("cannot write the recording file %1: %2")
-                 .arg(m_file->fileName(), m_file->errorString()));
-        return false;
-    }
-    const std::lock_guard lock(m_mutex);
-    if (missed > 0) {
-        m_stats.overrunSamples += missed;
-        ++m_stats.overrunEvents;
-    }
-    m_stats.sequenceGaps += gaps;
-    if (!samples.empty()) {
-        if (m_stats.samples == 0)
-            m_stats.firstTimeS = samples.front().timeS;
-        m_stats.lastTimeS = samples.back().timeS;
-        m_stats.samples += samples.size();
-    }
-    m_stats.bytesWritten += m_chunk.size();
-    return true;
-}
-
-void CsvRecorder::fail(const QString &message)
-{
-    const std::lock_guard lock(m_mutex);
-    m_stats.error = message;
+    const std::lock_guard lock(m_shared->mutex);
+    return m_shared->stats;
 }
 
 Expected<RecorderStats> CsvRecorder::stop()
 {
-    {
-        const std::lock_guard lock(m_mutex);
-        m_stopRequested = true;
-    }
-    m_wake.notify_all();
-    if (m_thread.joinable())
-        m_thread.join();
-    if (!m_file)
+    if (!m_thread)
         return stats();
-    RecorderStats s = stats();
-    if (s.error.isEmpty()) {
-        QByteArray trailer = "# end: " + QByteArray::number(static_cast<qulonglong>(s.samples)) + " samples, "
-            + QByteArray::number(static_cast<qulonglong>(s.overrunSamples)) + " lost to buffer overrun, "
-            + QByteArray::number(static_cast<qulonglong>(s.sequenceGaps)) + " sequence gaps\n";
-        if (m_file->write(trailer) != trailer.size() || !m_file->flush())
-            s.error = QStringLiteral("cannot write the recording file %1: %2")
-                          .arg(m_file->fileName(), m_file->errorString());
-        else
-            s.bytesWritten += trailer.size();
+    if (m_worker) {
+        // Queued behind any poll in progress; the worker reads every sample pushed before now.
+        QMetaObject::invokeMethod(m_worker, &CsvRecorderWorker::finish, Qt::QueuedConnection);
+        m_worker = nullptr;
     }
-    m_file->close();
-    m_file.reset();
-    s.recording = false;
-    {
-        const std::lock_guard lock(m_mutex);
-        m_stats = s;
+    if (!m_thread->wait(QDeadlineTimer(kStopWaitMs))) {
+        const RecorderStats s = stats();
+        return makeError(QStringLiteral("the recording file %1 is still being written after %2 s; it is "
+                                        "closed when the disk answers")
+                             .arg(s.path)
+                             .arg(kStopWaitMs / 1000),
+                         s.path);
     }
+    m_thread.reset();
+    const RecorderStats s = stats();
     if (!s.error.isEmpty())
         return makeError(s.error, s.path);
     return s;

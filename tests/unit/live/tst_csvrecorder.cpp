@@ -1,6 +1,6 @@
 // The CSV recorder: N samples written and read back exactly (count and values), units in the
 // header, an overrun counted and not hidden, sequence gaps counted, an unopenable path refused
-// naming the file.
+// naming the file; a recorder destroyed while recording finishes its file.
 #include "core/live/CsvRecorder.h"
 
 #include <QFile>
@@ -150,6 +150,24 @@ private Q_SLOTS:
         QVERIFY(stats.hasValue());
         QCOMPARE(stats->samples, std::uint64_t(5));
         QCOMPARE(stats->sequenceGaps, std::uint64_t(2));
+    }
+
+    void destroyedWhileRecordingFinishesTheFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("dropped.csv"));
+        auto buffer = std::make_shared<WrenchBuffer>(1000);
+        {
+            CsvRecorder recorder(buffer, {60000, false}); // nothing read before the end
+            QVERIFY(recorder.start(path).hasValue());
+            std::vector<WrenchSample> s;
+            for (int i = 0; i < 10; ++i)
+                s.push_back(sample(i));
+            buffer->push(s);
+        } // no stop(): the destructor's stops the worker, which writes the rest and the trailer
+        const Csv csv = readCsv(path);
+        QCOMPARE(csv.rows.size(), 10);
+        QVERIFY(csv.comments.last().startsWith("# end: 10 samples, 0 lost"));
     }
 
     void unopenablePath()
