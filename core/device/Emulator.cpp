@@ -5,8 +5,10 @@
 #include "core/device/DaqProtocol.h"
 #include "core/device/PseudoTerminal.h"
 
+#include <QDeadlineTimer>
 #include <QDir>
 #include <QFileInfo>
+#include <QThread>
 
 #include <algorithm>
 #include <cerrno>
@@ -16,7 +18,6 @@
 #include <optional>
 #include <poll.h>
 #include <sys/eventfd.h>
-#include <thread>
 #include <unistd.h>
 
 namespace sc::core::device {
@@ -25,6 +26,11 @@ namespace {
 
 using Clock = std::int64_t; // CLOCK_MONOTONIC nanoseconds
 constexpr Clock kNever = -1;
+/// The longest a serving thread waits in one poll() (for host bytes, room to write, the end of
+/// a stall or of a pulled cable) before it looks at the stop flag again. stop() also wakes the
+/// threads through their eventfd at once; this cap is what bounds the stop when a thread is
+/// elsewhere (writing to a full pseudo-terminal) or a wake-up were lost.
+constexpr Clock kStopPollNs = 20'000'000;
 
 Clock nowNs()
 {
@@ -33,13 +39,16 @@ Clock nowNs()
     return static_cast<Clock>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-/// Waits for @p fds until the absolute time @p deadline (kNever: no deadline). ppoll takes a
-/// relative timespec with nanosecond resolution, which is what keeps a 1 kHz stream on time.
+/// Waits for @p fds until the absolute time @p deadline (kNever: no deadline), but never longer
+/// than kStopPollNs at a time, so that the caller's loop looks at its stop flag within that
+/// bound; a return at the cap reads as a timeout (0), and the caller's loop simply goes round
+/// again. ppoll takes a relative timespec with nanosecond resolution, which is what keeps a
+/// 1 kHz stream on time.
 int pollUntil(std::vector<pollfd> &fds, Clock deadline)
 {
-    if (deadline == kNever)
-        return ::ppoll(fds.data(), fds.size(), nullptr, nullptr);
-    const Clock wait = std::max<Clock>(0, deadline - nowNs());
+    const Clock now = nowNs();
+    const Clock capped = deadline == kNever ? now + kStopPollNs : std::min(deadline, now + kStopPollNs);
+    const Clock wait = std::max<Clock>(0, capped - now);
     const timespec ts {static_cast<time_t>(wait / 1'000'000'000), static_cast<long>(wait % 1'000'000'000)};
     return ::ppoll(fds.data(), fds.size(), &ts, nullptr);
 }
@@ -75,7 +84,9 @@ struct Emulator::Channel
     QString symlink;
     PseudoTerminal pty;
     int wakeFd = -1;
-    std::thread thread;
+    /// The serving thread; a QThread so that stop() can wait for it with a bound.
+    std::unique_ptr<QThread> thread;
+    const std::atomic<bool> *stop = nullptr; ///< the emulator's stop flag, for writeAll()
 
     mutable std::mutex mutex; // faults and paths
     std::vector<FaultSpec> faults;
@@ -130,12 +141,13 @@ struct Emulator::Channel
             (void)!::write(wakeFd, &one, sizeof(one));
     }
 
-    /// Writes @p data, waiting at most @p boundMs for room; returns the bytes not written.
+    /// Writes @p data, waiting at most @p boundMs for room, and not at all once the emulator
+    /// stops (pollUntil() returns within kStopPollNs to look); returns the bytes not written.
     qsizetype writeAll(const QByteArray &data, int boundMs)
     {
         qsizetype done = 0;
         const Clock deadline = nowNs() + static_cast<Clock>(boundMs) * 1'000'000;
-        while (done < data.size() && connected) {
+        while (done < data.size() && connected && !(stop && *stop)) {
             const ssize_t n
                 = ::write(pty.masterFd(), data.constData() + done, static_cast<size_t>(data.size() - done));
             if (n > 0) {
@@ -222,6 +234,7 @@ Expected<void> Emulator::start()
     for (const auto &f : m_settings.faults)
         (f.link == FaultSpec::Link::Robot ? m_robotChannel : m_sensorChannel)->faults.push_back(f);
     for (Channel *ch : {m_robotChannel.get(), m_sensorChannel.get()}) {
+        ch->stop = &m_stop;
         ch->wakeFd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
         if (ch->wakeFd < 0)
             return calibration::makeError(QStringLiteral("emulator: eventfd failed: %1")
@@ -235,8 +248,12 @@ Expected<void> Emulator::start()
     m_stop = false;
     m_stats = {};
     m_running = true;
-    m_robotChannel->thread = std::thread([this] { runRobot(); });
-    m_sensorChannel->thread = std::thread([this] { runSensor(); });
+    m_robotChannel->thread.reset(QThread::create([this] { runRobot(); }));
+    m_robotChannel->thread->setObjectName(QStringLiteral("Emulator robot"));
+    m_sensorChannel->thread.reset(QThread::create([this] { runSensor(); }));
+    m_sensorChannel->thread->setObjectName(QStringLiteral("Emulator sensor"));
+    m_robotChannel->thread->start();
+    m_sensorChannel->thread->start();
     return {};
 }
 
@@ -245,10 +262,24 @@ void Emulator::stop()
     if (!m_running)
         return;
     m_stop = true;
-    for (Channel *ch : {m_robotChannel.get(), m_sensorChannel.get()}) {
+    // Both woken first, so that they stop together and the waits below overlap.
+    for (Channel *ch : {m_robotChannel.get(), m_sensorChannel.get()})
         ch->wake();
-        if (ch->thread.joinable())
-            ch->thread.join();
+    for (Channel *ch : {m_robotChannel.get(), m_sensorChannel.get()}) {
+        // The loops look at the stop flag within kStopPollNs wherever they wait, and serve at
+        // most the unit in hand (one backend call, one write bounded the same way), so a
+        // thread ends within kStopWaitMs unless a backend or the logger blocks, which they must
+        // not. Should one do so all the same, the thread is waited for rather than abandoned:
+        // it uses this emulator and the caller's links, which must not be freed under it (and
+        // a QThread is never terminated). The warning says why the stop hangs.
+        if (!ch->thread->wait(QDeadlineTimer(kStopWaitMs))) {
+            // Not through the logger: it may be what blocks, and it is the serving threads'.
+            qWarning("emulator: the %s thread did not stop within %d ms (a blocked backend or logger); "
+                     "waiting for it",
+                     ch->link == FaultSpec::Link::Robot ? "robot" : "sensor", kStopWaitMs);
+            ch->thread->wait();
+        }
+        ch->thread.reset();
         ch->pty.close();
     }
     m_running = false;
@@ -478,7 +509,7 @@ void Emulator::runRobot()
                 ch.reconnectAt = now + 1'000'000'000;
             }
         }
-        while (!pending.empty() && ch.connected && nowNs() >= ch.stalledUntil) {
+        while (!pending.empty() && ch.connected && nowNs() >= ch.stalledUntil && !m_stop) {
             if (!serve())
                 break;
         }
@@ -641,7 +672,7 @@ void Emulator::runSensor()
                     next = nowNs() + period;
                 }
             } else {
-                while (pendingPolls > 0 && ch.connected && nowNs() >= ch.stalledUntil) {
+                while (pendingPolls > 0 && ch.connected && nowNs() >= ch.stalledUntil && !m_stop) {
                     if (!produce())
                         break;
                     --pendingPolls;

@@ -24,10 +24,17 @@ using calibration::Expected;
  * that the whole serial path runs without hardware. Faults are injected on a schedule
  * (EmulatorSettings::faults) or on command (injectFault()).
  *
- * Each pseudo-terminal is served by its own thread (poll() on the master, timed with ppoll()
+ * Each pseudo-terminal is served by its own QThread (poll() on the master, timed with ppoll()
  * against absolute deadlines, so a 1 kHz stream keeps its schedule); the backing links are
  * called under one mutex, so they need not be thread-safe, but must not be used by anyone
- * else while the emulator runs.
+ * else while the emulator runs. The threads are plain loops, not event loops: a 1 kHz schedule
+ * kept with nanosecond ppoll() is not one a QTimer keeps.
+ *
+ * Shutdown is bounded: every wait in the loops is a poll() of at most 20 ms that also watches
+ * a wake-up eventfd, so a stop request is seen at once, and stop() waits for each thread at
+ * most kStopWaitMs. The links, the logger and the next-part hook are called on the serving
+ * threads and must return promptly (the simulated cell's do; a logger must not block on a
+ * reader that does not read).
  */
 class Emulator
 {
@@ -42,7 +49,13 @@ public:
 
     /// @brief Opens the backends, creates the pseudo-terminals (and symlinks), starts serving.
     Expected<void> start();
+    /// The longest stop() expects to wait for a serving thread (the loops look at the stop
+    /// flag every 20 ms at most; the rest is margin for a slow backend call or a loaded machine).
+    static constexpr int kStopWaitMs = 2000;
+
     /// @brief Stops serving, closes the pseudo-terminals, removes the symlinks. Idempotent.
+    /// Returns within kStopWaitMs unless a backend or the logger blocks (then it waits, and logs
+    /// why, rather than leave a thread using freed links).
     void stop();
     bool isRunning() const { return m_running; }
 
