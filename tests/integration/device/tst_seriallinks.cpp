@@ -19,6 +19,7 @@
 #include <QtMath>
 
 #include <atomic>
+#include <fcntl.h>
 #include <functional>
 #include <thread>
 #include <unistd.h>
@@ -199,6 +200,36 @@ private Q_SLOTS:
         QCOMPARE(st.lost + st.corrupt + st.duplicated, 0u);
         // The emulator counts after writing; the link may be faster.
         QTRY_COMPARE_WITH_TIMEOUT(bench.emulator->stats().sensorUnits, 50u, 30000);
+    }
+
+    void stopLeavesUnservedWhatAHostThatStoppedReadingAsked()
+    {
+        // A host asks for 4096 polled samples at once and reads no answer: the pseudo-terminal
+        // holds under 2,000 answers, and each one after that waits up to 200 ms for room. stop()
+        // must end that rather than serve the rest (minutes); shown by the count of polls
+        // served, not by a clock.
+        device::EmulatorSettings settings;
+        settings.mode = device::SensorMode::Polled;
+        Bench bench(settings);
+        const int fd = ::open(QFile::encodeName(bench.emulator->sensorPty()).constData(),
+                              O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+        QVERIFY(fd >= 0);
+        constexpr qsizetype kPolls = 4096;
+        const QByteArray polls(kPolls, 'p');
+        qsizetype written = 0;
+        const auto writeSome = [&] {
+            const ssize_t n = ::write(fd, polls.constData() + written, static_cast<size_t>(kPolls - written));
+            if (n > 0)
+                written += n;
+            return written;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(writeSome(), kPolls, 10000);
+        // The answers no longer fit: the emulator is waiting for room.
+        QTRY_VERIFY_WITH_TIMEOUT(bench.emulator->stats().unsentBytes > 0, 30000);
+        bench.emulator->stop();
+        const auto stats = bench.emulator->stats();
+        QVERIFY2(stats.sensorUnits < std::uint64_t(kPolls), qPrintable(QString::number(stats.sensorUnits)));
+        ::close(fd);
     }
 
     void sensorPolledCountsAreTheCells()
