@@ -164,7 +164,7 @@ private Q_SLOTS:
             for (int i = 0; i < 10; ++i)
                 s.push_back(sample(i));
             buffer->push(s);
-        } // no stop(): the destructor's stops the worker, which writes the rest and the trailer
+        } // no stop(): the destructor stops the worker, which writes the rest and the trailer
         const Csv csv = readCsv(path);
         QCOMPARE(csv.rows.size(), 10);
         QVERIFY(csv.comments.last().startsWith("# end: 10 samples, 0 lost"));
