@@ -57,6 +57,7 @@ public:
     /// Returns within kStopWaitMs unless a backend or the logger blocks (then it waits, and logs
     /// why, rather than leave a thread using freed links).
     void stop();
+    /// @brief Between a successful start() and stop().
     bool isRunning() const { return m_running; }
 
     /// The path a client opens: the symlink if one was asked for, else the /dev/pts device.
@@ -68,7 +69,9 @@ public:
 
     /// @brief Adds a fault while running (any thread); a fault without trigger hits the next unit.
     void injectFault(const FaultSpec &spec);
+    /// @brief Commands, polls, frames and faults served so far (any thread).
     EmulatorStats stats() const;
+    /// @brief The settings it was made with (the symlink paths, mode, rate, faults).
     const EmulatorSettings &settings() const { return m_settings; }
     /// @brief Receives one line per notable event (faults fired, protocol errors), from the
     /// serving threads. Set before start().

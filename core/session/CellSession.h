@@ -61,6 +61,7 @@ public:
 
     /// @brief Closes the current links and opens the ones @p settings describe.
     void connectCell(const CellSettings &settings);
+    /// @brief Closes the links (ignored while a batch runs).
     void disconnectCell();
     /// @brief Starts a batch (refused while one runs; `fresh` needs the engineer level).
     void startBatch(const BatchRequest &request, const access::Session &session);
@@ -74,7 +75,9 @@ public:
     void step(const BatchRequest &request);
     /// @brief One jog move with the force thresholds enforced (refused while a batch runs).
     void jog(const learning::Move &move);
+    /// @brief Closes or opens the gripper when idle (the Adept protocol cannot confirm it).
     void setGripperClosed(bool closed);
+    /// @brief Homes the robot when idle; poseChanged() with where it ended.
     void home();
     /// @brief Takes the current reading as the sensor's bias (averaged), stored with its date.
     void tare();
@@ -84,7 +87,9 @@ public:
     /// @brief Replaces the active profile (refused while a batch runs: issue 7).
     void setProfile(const learning::TuningProfile &profile);
 
+    /// @brief The worker's state as last signalled (GUI thread; it may lag the worker by a turn).
     CellState state() const { return m_state; }
+    /// @brief The bounded buffer the worker writes wrench samples into and displays read.
     std::shared_ptr<live::WrenchBuffer> wrenchBuffer() const { return m_wrenches; }
 
 Q_SIGNALS:

@@ -60,19 +60,31 @@ public:
                std::shared_ptr<device::CancelToken> eStop);
     ~CellWorker() override;
 
-    // Queued from CellSession (run on the worker thread).
+    // Queued from CellSession (run on the worker thread); refusals come back as errorOccurred().
+    /// @brief Closes any links and opens the simulated or serial cell; Faulted when they fail.
     void connectCell(const CellSettings &settings);
+    /// @brief Closes the links (ignored while a batch runs); Disconnected.
     void disconnectCell();
+    /// @brief Starts a batch, one assembly per event-loop turn; refused unless Idle, connected
+    /// and allowed to run production. The batch holds the profile lock until it ends.
     void startBatch(const BatchRequest &request, const access::Session &session);
+    /// @brief Ends the batch after the assembly in progress (Stopping, then Idle).
     void stopBatch();
+    /// @brief Clears an e-stop or a fault (the operator has made the cell safe); Idle.
     void reset();
+    /// @brief A batch of one assembly, as an anonymous operator.
     void step(const BatchRequest &request);
+    /// @brief One jog move when Idle; a jog that crosses a force threshold is taken back.
     void jog(const learning::Move &move);
+    /// @brief Closes or opens the gripper when Idle (the Adept protocol cannot confirm it).
     void setGripperClosed(bool closed);
+    /// @brief Homes the robot when Idle; poseChanged() with where it ended.
     void home();
+    /// @brief Takes the averaged current reading as the sensor's bias and stores it.
     void tare();
     /// @brief Validates, stores (engineer level, audited) and applies @p payload as @p by.
     void setPayload(const live::Payload &payload, const access::Session &by);
+    /// @brief Replaces the profile (refused while a batch runs) and rebuilds the controller.
     void setProfile(const learning::TuningProfile &profile);
     /// @brief Cooperative end before the thread quits: stop, retract, close.
     void shutdown();
