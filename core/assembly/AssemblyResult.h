@@ -20,7 +20,7 @@ namespace sc::core::assembly {
 struct AssemblyResult
 {
     int index = 0; ///< 0-based number of the assembly in its batch
-    QString strategy; ///< "learned" or "fixed"
+    QString strategy; ///< "learned", "fixed" or "induction" (learned without its examples)
     QString part; ///< "spline" or "plain"
     bool success = false;
     QString abortReason; ///< empty when successful

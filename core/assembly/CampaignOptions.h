@@ -17,7 +17,7 @@ struct CampaignOptions
 {
     int assemblies = 200;
     std::uint64_t seed = 1; ///< seed of the parts' initial errors (same seed = same parts)
-    QString strategy = QStringLiteral("learned"); ///< "learned" or "fixed"
+    QString strategy = QStringLiteral("learned"); ///< "learned", "fixed" or "induction"
     QString part = QStringLiteral("spline"); ///< "spline" or "plain"
     bool fresh = false; ///< start from an empty experience database (needs the engineer level)
     /// Who runs it: a fresh start resets the stored experience, which core refuses below engineer.
