@@ -14,6 +14,7 @@
 #include "core/learning/GradingIndices.h"
 #include "core/profiles/BatchLock.h"
 #include "core/profiles/ProfileStore.h"
+#include "core/session/BatchHalt.h"
 #include "core/session/SafeRetract.h"
 #include "core/sim/ThesisSensor.h"
 #include "core/storage/CalibrationStore.h"
@@ -175,36 +176,18 @@ int RunCommand::run(const QCommandLineParser &parser, const QStringList &positio
         rec.visitedStates = tally.visitedStates;
         rec.newStates = tally.newStates;
         if (auto persisted = store.persistAssembly(rec, learned ? &base : nullptr); !persisted) {
-            out.error(persisted.error());
-            return kExitFailure;
+            out.error(
+                QStringLiteral("run: %1").arg(session::BatchHalt::notSaved(i, persisted.error()).message));
+            exit = kExitFailure;
+            break;
         }
         // oracle_moves stays 0: the real parts' errors are not known.
         assembly::AssemblyResult r = assembly::AssemblyResult::of(
             i, rec, tally, profile.gradingExcludeFirst, static_cast<std::int64_t>(base.stateCount()));
         report.assemblies.push_back(r);
-        if (rec.abortReason.startsWith(assembly::AssemblyController::abortLink())) {
-            // The cell is made safe as far as the robot answers; no further part is started.
-            out.error(QStringLiteral("run: assembly %1: %2").arg(i).arg(rec.abortReason));
-            exit = kExitFailure;
-            break;
-        }
-        if (rec.abortReason.startsWith(assembly::AssemblyController::abortDislocated())) {
-            // On the real cell only the operator re-seats the springs (learn's simulated cell does
-            // it before the next part). A shaft that was never gripped (a lost close-gripper byte,
-            // which the controller does not confirm: PROTOCOLS.md) ends the same way.
-            out.error(QStringLiteral("run: assembly %1: %2: re-seat the PCD's springs and check that the "
-                                     "gripper holds a shaft; no further part is started")
-                          .arg(i)
-                          .arg(rec.abortReason));
-            exit = kExitFailure;
-            break;
-        }
-        if (const auto &unload = controller.unloadFailure()) {
-            // The part went in, but the gripper may still hold it, or hold no next shaft.
-            out.error(QStringLiteral("run: assembly %1 went in, but unloading it failed (%2: %3); no further "
-                                     "part is started: check the gripper and make the cell safe by hand")
-                          .arg(i)
-                          .arg(assembly::AssemblyController::abortLink(), unload->message));
+        // The real cell re-seats no springs: a dislocation ends the run as in the GUI.
+        if (const auto halt = session::BatchHalt::after(i, rec, controller.unloadFailure(), false)) {
+            out.error(QStringLiteral("run: %1").arg(halt->message));
             exit = kExitFailure;
             break;
         }

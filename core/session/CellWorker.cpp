@@ -282,7 +282,7 @@ void CellWorker::step(const BatchRequest &request)
     startBatch(one, access::Session::anonymousOperator());
 }
 
-assembly::AssemblyResult CellWorker::runOne(int index)
+assembly::AssemblyResult CellWorker::runOne(int index, std::optional<BatchHalt> &halt)
 {
     if (m_simCell) {
         m_simCell->loadPart(static_cast<std::uint64_t>(index));
@@ -303,7 +303,7 @@ assembly::AssemblyResult CellWorker::runOne(int index)
     const bool learned = m_batch.strategy == QLatin1String("learned");
     if (m_store) {
         if (auto ok = m_store->persistAssembly(rec, learned ? &m_experience : nullptr); !ok)
-            Q_EMIT errorOccurred(ok.error().toString());
+            halt = BatchHalt::notSaved(index, ok.error());
     } else if (learned && rec.success) {
         m_experience.addSequence(learning::ExampleSequence::extract(rec.moves));
     }
@@ -312,6 +312,9 @@ assembly::AssemblyResult CellWorker::runOne(int index)
                                        static_cast<std::int64_t>(m_experience.stateCount()));
     if (m_simCell)
         r.oracleMoves = assembly::OracleMoves::count(*m_simCell, m_profile, m_capture).total();
+    // The simulated cell re-seats its springs before the next part (above).
+    if (!halt)
+        halt = BatchHalt::after(index, rec, m_controller->unloadFailure(), m_simCell != nullptr);
     return r;
 }
 
@@ -327,38 +330,15 @@ void CellWorker::runNext()
         finishBatch(assembly::AssemblyController::abortStopped());
         return;
     }
-    const assembly::AssemblyResult r = runOne(m_done);
+    std::optional<BatchHalt> halt;
+    const assembly::AssemblyResult r = runOne(m_done, halt);
     ++m_done;
     if (r.success)
         ++m_successes;
     Q_EMIT assemblyFinished(r);
-    if (r.abortReason.startsWith(assembly::AssemblyController::abortLink())) {
-        Q_EMIT errorOccurred(r.abortReason);
-        finishBatch(r.abortReason);
-        return;
-    }
-    if (!m_simCell && r.abortReason.startsWith(assembly::AssemblyController::abortDislocated())) {
-        // The simulated cell re-seats its springs before the next part (runOne); on the real
-        // cell only the operator can, and a shaft that was never gripped (a lost close-gripper
-        // byte, which the controller does not confirm: PROTOCOLS.md) ends the same way. So the
-        // batch stops here, faulted, until the operator resets — as `splinecell-cli run` does.
-        const QString reason
-            = QStringLiteral("%1 (assembly %2): re-seat the PCD's springs and check that the "
-                             "gripper holds a shaft, then reset")
-                  .arg(r.abortReason)
-                  .arg(m_done - 1);
-        Q_EMIT errorOccurred(reason);
-        finishBatch(reason, CellState::Faulted);
-        return;
-    }
-    if (const auto &unload = m_controller->unloadFailure()) {
-        // The part went in, but the gripper may still be in the hole or hold no next shaft.
-        const QString reason = QStringLiteral("%1: unloading assembly %2 failed: %3")
-                                   .arg(assembly::AssemblyController::abortLink())
-                                   .arg(m_done - 1)
-                                   .arg(unload->message);
-        Q_EMIT errorOccurred(reason);
-        finishBatch(reason);
+    if (halt) {
+        Q_EMIT errorOccurred(halt->message);
+        finishBatch(halt->message, halt->faultsTheCell() ? CellState::Faulted : CellState::Idle);
         return;
     }
     if (m_batch.assemblies > 0 && m_done >= m_batch.assemblies) {
@@ -374,12 +354,8 @@ void CellWorker::finishBatch(const QString &reason, std::optional<CellState> sta
     m_lock.reset();
     if (m_eStop->isCancelled())
         setState(CellState::EStopped, reason);
-    else if (state)
-        setState(*state, reason);
-    else if (reason.startsWith(assembly::AssemblyController::abortLink()))
-        setState(CellState::Faulted, reason);
     else
-        setState(CellState::Idle, reason);
+        setState(state.value_or(CellState::Idle), reason);
     Q_EMIT batchFinished(m_done, m_successes, reason);
 }
 

@@ -13,6 +13,7 @@
 #include "core/learning/TuningProfile.h"
 #include "core/live/TareStore.h"
 #include "core/live/WrenchBuffer.h"
+#include "core/session/BatchHalt.h"
 #include "core/session/BatchRequest.h"
 #include "core/session/CellSettings.h"
 #include "core/session/CellState.h"
@@ -107,11 +108,12 @@ private:
     void buildController();
     bool prepareBatch(const BatchRequest &request, const access::Session &session);
     void runNext();
-    /// Ends the batch in @p state, or in the state the reason implies (faulted for a link fault).
+    /// Ends the batch in @p state (idle when none), or e-stopped when the e-stop is set.
     void finishBatch(const QString &reason, std::optional<CellState> state = std::nullopt);
     void setState(CellState state, const QString &detail = {});
     calibration::SensorChain activeChain();
-    assembly::AssemblyResult runOne(int index);
+    /// Runs, retracts if need be and saves assembly @p index; @p halt says whether the batch ends after it.
+    assembly::AssemblyResult runOne(int index, std::optional<BatchHalt> &halt);
 
     QString m_databasePath;
     learning::TuningProfile m_profile;

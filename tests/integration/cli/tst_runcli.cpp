@@ -2,6 +2,7 @@
 // whole assemblies over serial with the `learn` report, and faults injected mid-assembly — a
 // clear error, the shaft retracted when the robot still answers, no hang, the database
 // consistent.
+#include "core/storage/Database.h"
 #include "tests/support/EmulatorProcess.h"
 #include "tests/support/ProgramRun.h"
 
@@ -195,6 +196,39 @@ private Q_SLOTS:
         QCOMPARE(stored.size(), 2);
         QCOMPARE(stored[0][0].toInt(), 1);
         QCOMPARE(stored[1][0].toInt(), 0);
+    }
+
+    void aRefusedRecordStopsTheRun()
+    {
+        // The database refuses assembly 1's record (a trigger stands in for a full disk): the run
+        // stops there rather than assembling parts it cannot record, names the assembly and the
+        // database's reason, and still reports the assembly it saved.
+        QTemporaryDir dir;
+        Emulator emulator(dir.path(), {});
+        QTRY_VERIFY_WITH_TIMEOUT(emulator.serving(), kServingTimeoutMs);
+        const QString db = dir.filePath(QStringLiteral("full.db"));
+        {
+            auto made = sc::core::storage::Database::open(db);
+            QVERIFY2(static_cast<bool>(made), made ? "" : qPrintable(made.error().toString()));
+        }
+        rows(db,
+             QStringLiteral("CREATE TRIGGER refuse_one BEFORE INSERT ON assemblies WHEN NEW.ordinal = 1 "
+                            "BEGIN SELECT RAISE(ABORT, 'the disk is full'); END"));
+        QCOMPARE(rows(db, QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE name = 'refuse_one'"))
+                     .value(0)
+                     .value(0)
+                     .toInt(),
+                 1);
+        const Run r = cli({QStringLiteral("run"), QStringLiteral("--robot-port"), emulator.robot(),
+                           QStringLiteral("--sensor-port"), emulator.sensor(), QStringLiteral("--assemblies"),
+                           QStringLiteral("3"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("assembly 1 could not be saved") && r.err.contains("the disk is full"),
+                 r.err.constData());
+        const QJsonArray list
+            = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("assemblies")).toArray();
+        QCOMPARE(list.size(), 1);
+        QCOMPARE(rows(db, QStringLiteral("SELECT ordinal FROM assemblies")), (QList<QVariantList> {{0}}));
     }
 
     void emptyPortIsAUsageError_data()
