@@ -12,6 +12,10 @@
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
 #include "core/cli/EmulateCommand.h"
+#include "core/cli/ExperienceExportCommand.h"
+#include "core/cli/ExperienceImportCommand.h"
+#include "core/cli/ExperienceResetCommand.h"
+#include "core/cli/ExperienceShowCommand.h"
 #include "core/cli/LearnCommand.h"
 #include "core/cli/MeshSimCommand.h"
 #include "core/cli/PayloadSetCommand.h"
@@ -57,6 +61,10 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
     c.push_back(std::make_unique<SimulateProbeCommand>());
     c.push_back(std::make_unique<LearnCommand>());
     c.push_back(std::make_unique<RunCommand>());
+    c.push_back(std::make_unique<ExperienceShowCommand>());
+    c.push_back(std::make_unique<ExperienceExportCommand>());
+    c.push_back(std::make_unique<ExperienceImportCommand>());
+    c.push_back(std::make_unique<ExperienceResetCommand>());
     c.push_back(std::make_unique<MeshSimCommand>());
     c.push_back(std::make_unique<EmulateCommand>());
     c.push_back(std::make_unique<ProfileListCommand>());

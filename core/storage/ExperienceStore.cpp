@@ -583,12 +583,16 @@ Expected<std::int64_t> ExperienceStore::assemblyCount()
     return q.value(0).toLongLong();
 }
 
-Expected<void> ExperienceStore::exportCsv(const QString &path)
+Expected<std::size_t> ExperienceStore::exportCsv(const QString &path, const access::Session &session)
 {
+    if (auto allowed = session.require(access::Permission::ManageExperience); !allowed)
+        return allowed.error();
     ExperienceBase base;
     if (auto ok = load(base); !ok)
-        return ok;
-    return ExperienceCsv::write(path, base.sequences());
+        return ok.error();
+    if (auto ok = ExperienceCsv::write(path, base.sequences()); !ok)
+        return ok.error();
+    return base.sequenceCount();
 }
 
 Expected<std::size_t> ExperienceStore::importCsv(const QString &csvPath, ImportMode mode,

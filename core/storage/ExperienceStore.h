@@ -64,8 +64,9 @@ public:
     /// Stored assemblies, failed ones included.
     calibration::Expected<std::int64_t> assemblyCount();
 
-    /// Writes the stored examples as ExperienceCsv.
-    calibration::Expected<void> exportCsv(const QString &path);
+    /// Writes the stored examples as ExperienceCsv (engineer level: the experience is the cell's
+    /// know-how); the file is replaced whole or not at all. Returns the number of examples written.
+    calibration::Expected<std::size_t> exportCsv(const QString &path, const access::Session &session);
 
     enum class ImportMode { Replace, Append };
     /// Reads an ExperienceCsv file (engineer level, audited) and stores its examples (Replace: instead of the

@@ -359,7 +359,12 @@ private Q_SLOTS:
         }
         QCOMPARE(base.sequenceCount(), std::size_t {3});
         const QString csv = dir.filePath(QStringLiteral("exp.csv"));
-        QVERIFY(store.exportCsv(csv));
+        // Export is the engineer's too (the experience is the cell's know-how).
+        QVERIFY(!store.exportCsv(csv, sc::core::access::Session::anonymousOperator()));
+        QVERIFY(!QFile::exists(csv));
+        const auto exported = store.exportCsv(csv, sc::core::access::Session::accessControlDisabled());
+        QVERIFY2(exported, qPrintable(exported ? QString() : exported.error().toString()));
+        QCOMPARE(*exported, std::size_t {3});
         const auto file = ExperienceCsv::read(csv);
         QVERIFY(file);
         QCOMPARE(file->size(), std::size_t {3});
