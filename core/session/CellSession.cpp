@@ -54,6 +54,8 @@ CellSession::CellSession(Options options, QObject *parent)
     connect(m_worker, &CellWorker::payloadChanged, this, &CellSession::payloadChanged);
     connect(m_worker, &CellWorker::linkChanged, this, &CellSession::linkChanged);
     connect(m_worker, &CellWorker::errorOccurred, this, &CellSession::errorOccurred);
+    connect(m_worker, &CellWorker::experienceJobFinished, this, &CellSession::experienceJobFinished);
+    connect(m_worker, &CellWorker::experienceChanged, this, &CellSession::experienceChanged);
     m_thread->start();
     if (options.connectOnStart)
         connectCell({});
@@ -158,6 +160,32 @@ void CellSession::setProfile(const learning::TuningProfile &profile)
 {
     QMetaObject::invokeMethod(
         m_worker, [w = m_worker, profile] { w->setProfile(profile); }, Qt::QueuedConnection);
+}
+
+void CellSession::exportExperience(const QString &path, const access::Session &session)
+{
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker, path, session] { w->exportExperience(path, session); },
+        Qt::QueuedConnection);
+}
+
+void CellSession::importExperience(const QString &path, bool append, const access::Session &session)
+{
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker, path, append, session] { w->importExperience(path, append, session); },
+        Qt::QueuedConnection);
+}
+
+void CellSession::resetExperience(const access::Session &session)
+{
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker, session] { w->resetExperience(session); }, Qt::QueuedConnection);
+}
+
+void CellSession::reportExperience()
+{
+    QMetaObject::invokeMethod(
+        m_worker, [w = m_worker] { w->reportExperience(); }, Qt::QueuedConnection);
 }
 
 } // namespace sc::core::session

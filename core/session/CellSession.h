@@ -86,6 +86,15 @@ public:
     void setPayload(const live::Payload &payload, const access::Session &by);
     /// @brief Replaces the active profile (refused while a batch runs: issue 7).
     void setProfile(const learning::TuningProfile &profile);
+    /// @brief Writes the stored examples to @p path (engineer level): experienceJobFinished.
+    void exportExperience(const QString &path, const access::Session &session);
+    /// @brief Stores @p path's examples instead of (with @p append, beside) the stored ones
+    /// (engineer level, audited): experienceJobFinished, experienceChanged.
+    void importExperience(const QString &path, bool append, const access::Session &session);
+    /// @brief Forgets the experience, keeps the history (engineer level, audited).
+    void resetExperience(const access::Session &session);
+    /// @brief Asks for experienceChanged with the experience as it is now.
+    void reportExperience();
 
     /// @brief The worker's state as last signalled (GUI thread; it may lag the worker by a turn).
     CellState state() const { return m_state; }
@@ -104,6 +113,10 @@ Q_SIGNALS:
     void payloadChanged(const sc::core::live::PayloadRecord &record);
     void linkChanged(bool connected, const QString &description);
     void errorOccurred(const QString &message);
+    /// An experience command ended: whether it did what was asked, and what it did (or why not).
+    void experienceJobFinished(bool ok, const QString &message);
+    /// The experience the learned strategy follows: stored examples and the states they cover.
+    void experienceChanged(qint64 examples, qint64 states);
 
 private:
     std::shared_ptr<live::WrenchBuffer> m_wrenches;

@@ -22,8 +22,26 @@
 #include "core/storage/ExperienceStore.h"
 
 #include <QMetaObject>
+#include <QSqlError>
+#include <QSqlQuery>
 
 namespace sc::core::session {
+
+namespace {
+
+/// SQLite's data_version of @p db's connection: it differs between two reads on one connection
+/// exactly when another connection committed in between.
+calibration::Expected<qint64> dataVersion(storage::Database &db)
+{
+    QSqlQuery q(db.connection());
+    if (!q.exec(QStringLiteral("PRAGMA data_version")) || !q.next())
+        return calibration::makeError(
+            QStringLiteral("cannot read the database's data version: %1").arg(q.lastError().text()),
+            db.path());
+    return q.value(0).toLongLong();
+}
+
+} // namespace
 
 CellWorker::CellWorker(QString databasePath, learning::TuningProfile profile,
                        sim::SimulatedCellConfig simulation, std::shared_ptr<live::WrenchBuffer> wrenches,
@@ -70,11 +88,108 @@ bool CellWorker::openDatabase()
     else
         Q_EMIT errorOccurred(active.error().toString());
     m_store = std::make_unique<storage::ExperienceStore>(*m_db);
+    m_dataVersion = -1;
+    return reloadExperienceIfChanged();
+}
+
+bool CellWorker::reloadExperienceIfChanged()
+{
+    if (!m_db || !m_store)
+        return true;
+    auto version = dataVersion(*m_db);
+    if (!version) {
+        Q_EMIT errorOccurred(version.error().toString());
+        return false;
+    }
+    if (*version == m_dataVersion)
+        return true;
     if (auto ok = m_store->load(m_experience, &m_visited); !ok) {
         Q_EMIT errorOccurred(ok.error().toString());
         return false;
     }
+    m_dataVersion = *version;
+    emitExperienceChanged();
     return true;
+}
+
+void CellWorker::emitExperienceChanged()
+{
+    Q_EMIT experienceChanged(static_cast<qint64>(m_experience.sequenceCount()),
+                             static_cast<qint64>(m_experience.stateCount()));
+}
+
+bool CellWorker::refuseExperienceJob(const QString &action)
+{
+    QString why;
+    if (m_state == CellState::Running || m_state == CellState::Stopping)
+        why = QStringLiteral("a batch is running");
+    else if (!openDatabase())
+        why = QStringLiteral("the database cannot be opened");
+    else if (!m_store)
+        why = QStringLiteral("this cell keeps no database");
+    if (why.isEmpty())
+        return false;
+    Q_EMIT experienceJobFinished(false, QStringLiteral("%1 refused: %2").arg(action, why));
+    return true;
+}
+
+void CellWorker::exportExperience(const QString &path, const access::Session &session)
+{
+    if (refuseExperienceJob(QStringLiteral("experience export")))
+        return;
+    auto written = m_store->exportCsv(path, session);
+    if (!written) {
+        Q_EMIT experienceJobFinished(
+            false, QStringLiteral("experience export refused: %1").arg(written.error().toString()));
+        return;
+    }
+    Q_EMIT experienceJobFinished(true, QStringLiteral("%1 examples written to %2").arg(*written).arg(path));
+}
+
+void CellWorker::importExperience(const QString &path, bool append, const access::Session &session)
+{
+    if (refuseExperienceJob(QStringLiteral("experience import")) || !reloadExperienceIfChanged())
+        return;
+    auto read = m_store->importCsv(path,
+                                   append ? storage::ExperienceStore::ImportMode::Append
+                                          : storage::ExperienceStore::ImportMode::Replace,
+                                   session, &m_experience);
+    if (!read) {
+        Q_EMIT experienceJobFinished(
+            false, QStringLiteral("experience import refused: %1").arg(read.error().toString()));
+        return;
+    }
+    emitExperienceChanged();
+    Q_EMIT experienceJobFinished(true,
+                                 QStringLiteral("%1 examples imported from %2 (%3)")
+                                     .arg(*read)
+                                     .arg(path,
+                                          append ? QStringLiteral("the stored ones kept")
+                                                 : QStringLiteral("the stored ones replaced")));
+}
+
+void CellWorker::resetExperience(const access::Session &session)
+{
+    if (refuseExperienceJob(QStringLiteral("experience reset")))
+        return;
+    const std::size_t before = m_experience.sequenceCount();
+    if (auto ok = m_store->reset(session, &m_experience); !ok) {
+        Q_EMIT experienceJobFinished(
+            false, QStringLiteral("experience reset refused: %1").arg(ok.error().toString()));
+        return;
+    }
+    m_visited.clear();
+    emitExperienceChanged();
+    Q_EMIT experienceJobFinished(true,
+                                 QStringLiteral("experience reset: %1 examples forgotten; the assembly "
+                                                "history stays")
+                                     .arg(before));
+}
+
+void CellWorker::reportExperience()
+{
+    if (openDatabase() && reloadExperienceIfChanged())
+        emitExperienceChanged();
 }
 
 calibration::SensorChain CellWorker::activeChain()
@@ -213,6 +328,9 @@ bool CellWorker::prepareBatch(const BatchRequest &request, const access::Session
         Q_EMIT errorOccurred(QStringLiteral("start refused: '%1' is not a strategy").arg(request.strategy));
         return false;
     }
+    // Another connection (the CLI, the GUI's panels) may have changed the experience since.
+    if (!reloadExperienceIfChanged())
+        return false;
     if (request.fresh) {
         if (m_store) {
             if (auto ok = m_store->reset(session, &m_experience); !ok) {
@@ -223,6 +341,7 @@ bool CellWorker::prepareBatch(const BatchRequest &request, const access::Session
             m_experience.reset();
         }
         m_visited.clear();
+        emitExperienceChanged();
     }
     if (m_simCell && (request.part == QLatin1String("plain")) != !m_simCell->config().part.isSpline()) {
         // Another part: a new simulated cell with that part (same robot, PCD, sensor).
@@ -357,6 +476,7 @@ void CellWorker::finishBatch(const QString &reason, std::optional<CellState> sta
     else
         setState(state.value_or(CellState::Idle), reason);
     Q_EMIT batchFinished(m_done, m_successes, reason);
+    emitExperienceChanged(); // the batch's examples
 }
 
 void CellWorker::stopBatch()

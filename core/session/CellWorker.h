@@ -87,6 +87,19 @@ public:
     void setPayload(const live::Payload &payload, const access::Session &by);
     /// @brief Replaces the profile (refused while a batch runs) and rebuilds the controller.
     void setProfile(const learning::TuningProfile &profile);
+    /// @brief Writes the stored examples to @p path as an experience CSV (engineer level; refused
+    /// while a batch runs): experienceJobFinished.
+    void exportExperience(const QString &path, const access::Session &session);
+    /// @brief Stores @p path's examples instead of the stored ones (with @p append, beside them)
+    /// and learns from them from the next batch on (engineer level, audited; refused while a
+    /// batch runs): experienceJobFinished, experienceChanged.
+    void importExperience(const QString &path, bool append, const access::Session &session);
+    /// @brief Forgets the examples and visited states, keeps the assembly history (engineer
+    /// level, audited; refused while a batch runs): experienceJobFinished, experienceChanged.
+    void resetExperience(const access::Session &session);
+    /// @brief Emits experienceChanged with the experience as it is now (reloaded first when
+    /// another connection changed the database).
+    void reportExperience();
     /// @brief Cooperative end before the thread quits: stop, retract, close.
     void shutdown();
 
@@ -102,6 +115,10 @@ Q_SIGNALS:
     void payloadChanged(const sc::core::live::PayloadRecord &record);
     void linkChanged(bool connected, const QString &description);
     void errorOccurred(const QString &message);
+    /// An experience command ended: whether it did what was asked, and what it did (or why not).
+    void experienceJobFinished(bool ok, const QString &message);
+    /// The experience the learned strategy follows: stored examples and the states they cover.
+    void experienceChanged(qint64 examples, qint64 states);
 
 private:
     bool openDatabase();
@@ -111,6 +128,12 @@ private:
     /// Ends the batch in @p state (idle when none), or e-stopped when the e-stop is set.
     void finishBatch(const QString &reason, std::optional<CellState> state = std::nullopt);
     void setState(CellState state, const QString &detail = {});
+    /// Reloads the experience when another connection (the CLI, a second GUI, the GUI's own
+    /// panels) committed to the database since it was loaded; false (and errorOccurred) on failure.
+    bool reloadExperienceIfChanged();
+    /// Refuses an experience command while a batch runs or without a database; true when refused.
+    bool refuseExperienceJob(const QString &action);
+    void emitExperienceChanged();
     calibration::SensorChain activeChain();
     /// Runs, retracts if need be and saves assembly @p index; @p halt says whether the batch ends after it.
     assembly::AssemblyResult runOne(int index, std::optional<BatchHalt> &halt);
@@ -126,6 +149,8 @@ private:
     std::unique_ptr<storage::ExperienceStore> m_store;
     learning::ExperienceBase m_experience;
     std::unordered_set<learning::StateKey> m_visited;
+    /// SQLite's data_version when m_experience was loaded: it changes when another connection commits.
+    qint64 m_dataVersion = -1;
 
     std::shared_ptr<sim::SimulatedCell> m_simCell; ///< set for the simulated cell
     assembly::OracleMoves::Capture m_capture; ///< of m_simCell's parts (the oracle's regions)
