@@ -116,7 +116,7 @@ LearningCurveRun::Totals LearningCurveRun::totals() const
 
 bool LearningCurveRun::continuedBy(const core::assembly::AssemblyResult &result) const
 {
-    return !points.empty() && result.strategy == strategy && result.part == part
+    return !points.empty() && result.strategy == strategy && result.part == part && result.seed == seed
         && result.index == points.back().index + 1;
 }
 

@@ -27,8 +27,8 @@ struct LearningCurveRun
     Source source = Source::Database;
     QString strategy; ///< "learned" or "fixed"
     QString part; ///< "spline" or "plain"
-    std::optional<std::uint64_t>
-        seed; ///< seed stored with the run's first assembly; none when unknown (live)
+    std::optional<std::uint64_t> seed; ///< of the run's simulated parts (stored with its first assembly, or
+                                       ///< the live batch's); none when unknown (the real cell)
     QString startedAt; ///< finished_at of the first assembly (database runs)
     std::int64_t firstAssemblyId = 0; ///< database id of the first assembly (database runs)
     int number = 0; ///< 1, 2, … in the order the runs were stored (database runs; 0: not numbered)

@@ -4,6 +4,7 @@
 #include "core/learning/TuningProfile.h"
 #include "core/session/CellSession.h"
 #include "core/storage/Database.h"
+#include "ui/ExperienceGroup.h"
 #include "ui/LearningCurveCsv.h"
 #include "ui/LearningCurveHistory.h"
 #include "ui/ProductionBatchRunner.h"
@@ -146,6 +147,11 @@ void LearningCurvesPanel::buildUi()
     buttons->addWidget(m_exportCsv);
     buttons->addWidget(m_exportImages);
     buttons->addStretch(1);
+    m_experienceGroup = new ExperienceGroup(m_context.cell, this);
+    m_experienceGroup->setSession(m_session);
+    connect(m_experienceGroup, &ExperienceGroup::jobFinished, this,
+            [this](bool ok, const QString &message) { setStatus(message, !ok); });
+    buttons->addWidget(m_experienceGroup);
 
     // Every plot counts assemblies: whole numbers on x, and on y for the counts.
     const QString assembly = tr("assembly");
@@ -197,6 +203,7 @@ void LearningCurvesPanel::buildUi()
 void LearningCurvesPanel::setSession(const core::access::Session &session)
 {
     m_session = session;
+    m_experienceGroup->setSession(session);
 }
 
 void LearningCurvesPanel::setStatus(const QString &text, bool error)
@@ -343,6 +350,7 @@ void LearningCurvesPanel::onAssemblyFinished(const core::assembly::AssemblyResul
         run.source = LearningCurveRun::Source::Live;
         run.strategy = result.strategy;
         run.part = result.part;
+        run.seed = result.seed;
         m_live = std::move(run);
         m_live->points.push_back(LearningCurveRun::pointOf(result));
         rebuildSelectors();

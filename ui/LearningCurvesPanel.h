@@ -22,6 +22,7 @@ namespace sc::ui {
 namespace plots {
 class PlotWidget;
 }
+class ExperienceGroup;
 
 /**
  * @brief How the cell learns (issue 5, §7.3): per assembly the moves, the cycle time, GI_S and
@@ -106,6 +107,7 @@ private:
     QPushButton *m_refresh = nullptr;
     QPushButton *m_loadCsv = nullptr;
     QPushButton *m_exportCsv = nullptr;
+    ExperienceGroup *m_experienceGroup = nullptr;
     QPushButton *m_exportImages = nullptr;
     plots::PlotWidget *m_moves = nullptr;
     plots::PlotWidget *m_cycle = nullptr;

@@ -22,6 +22,7 @@ struct AssemblyResult
     int index = 0; ///< 0-based number of the assembly in its batch
     QString strategy; ///< "learned", "fixed" or "induction" (learned without its examples)
     QString part; ///< "spline" or "plain"
+    std::optional<std::uint64_t> seed; ///< of the simulated parts' errors; none on the real cell
     bool success = false;
     QString abortReason; ///< empty when successful
     int moves = 0; ///< robot commands (guarded moves count once, §5.7)

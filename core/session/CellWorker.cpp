@@ -429,8 +429,10 @@ assembly::AssemblyResult CellWorker::runOne(int index, std::optional<BatchHalt> 
     assembly::AssemblyResult r
         = assembly::AssemblyResult::of(index, rec, tally, m_profile.gradingExcludeFirst,
                                        static_cast<std::int64_t>(m_experience.stateCount()));
-    if (m_simCell)
+    if (m_simCell) {
         r.oracleMoves = assembly::OracleMoves::count(*m_simCell, m_profile, m_capture).total();
+        r.seed = m_batch.seed;
+    }
     // The simulated cell re-seats its springs before the next part (above).
     if (!halt)
         halt = BatchHalt::after(index, rec, m_controller->unloadFailure(), m_simCell != nullptr);
