@@ -32,6 +32,7 @@ public:
     const Session &session() const { return m_session; }
     /// Idle time after which checkIdle() logs out, in s (default kDefaultIdleLogoutSeconds).
     void setIdleLogoutSeconds(int seconds);
+    /// The idle time after which checkIdle() logs out, in s.
     int idleLogoutSeconds() const { return m_idleSeconds; }
 
     /// Something the user did: restarts the idle clock.

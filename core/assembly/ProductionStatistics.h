@@ -40,6 +40,7 @@ public:
 
     /// @brief Finished assemblies, aborted ones included.
     int cycles() const { return m_cycles; }
+    /// @brief Assemblies that ended inserted.
     int successes() const { return m_successes; }
     /// @brief cycles() − successes().
     int aborts() const { return m_cycles - m_successes; }

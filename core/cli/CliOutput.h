@@ -28,6 +28,7 @@ public:
 
     /// JSON mode (--json): text() is dropped and stdout carries one document. Set before run().
     void setJson(bool json) { m_json = json; }
+    /// Whether --json was given: the command writes one document() and no text().
     bool json() const { return m_json; }
 
     /// Human text on stdout (suppressed in JSON mode).

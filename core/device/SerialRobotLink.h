@@ -50,6 +50,7 @@ public:
     CancelToken &cancelToken() { return m_cancel; }
     /// @brief The kind of the last failed call; None after the next successful answer.
     LinkFailure lastFailure() const { return m_io.lastFailure(); }
+    /// @brief The port, baud rate and timeouts the link was opened with.
     const SerialRobotSettings &settings() const { return m_settings; }
     /// Quiet time that ends the wait for late answers after a failed `where`.
     static constexpr int kQuietMs = 50;

@@ -50,6 +50,7 @@ public:
     CancelToken &cancelToken() { return m_cancel; }
     /// @brief The kind of the last failed call; None after the next sample read.
     LinkFailure lastFailure() const { return m_io.lastFailure(); }
+    /// @brief The port, baud rate, mode and timeouts the link was opened with.
     const SerialSensorSettings &settings() const { return m_settings; }
     /// Bytes skipped while resynchronising (streaming) or dropped as stale before a poll.
     quint64 discardedBytes() const;

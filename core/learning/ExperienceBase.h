@@ -66,6 +66,7 @@ public:
     const ExampleSequence *sequence(std::uint32_t id) const;
     /// Distinct states that have a continuation.
     std::size_t stateCount() const { return m_size; }
+    /// Stored example sequences (one per successful learned assembly, or imported).
     std::size_t sequenceCount() const { return m_sequences.size(); }
     /// Steps over all sequences (a state in several sequences counts each time).
     std::size_t stepCount() const { return m_steps; }

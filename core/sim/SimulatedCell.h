@@ -84,6 +84,7 @@ public:
     Expected<cell::Pose> home();
     /// @brief One command. Open, the shaft is released: no contact load reaches the sensor.
     void setGripperClosed(bool closed);
+    /// @brief Whether the gripper holds the shaft (the last setGripperClosed()).
     bool gripperClosed() const { return m_gripperClosed; }
     /// The pose the controller reports (commanded, quantised to the resolution).
     cell::Pose reportedPose() const { return m_reported; }

@@ -39,9 +39,11 @@ public:
     /// Binds position @p index (from 0). A bind SQLite refuses (an index out of range, say) fails
     /// the next exec() or queryInteger(), which then runs nothing.
     void bindInteger(int index, std::int64_t value);
+    /// Binds a REAL at @p index; a NaN is stored as NULL by SQLite, so callers refuse one first.
     void bindReal(int index, double value);
     /// Binds @p value as UTF-8 (SQLite keeps its own copy).
     void bindText(int index, const QString &value);
+    /// Binds NULL at @p index (an absent value, e.g. no abort reason).
     void bindNull(int index);
     /// The number of positions the statement has.
     int parameterCount() const;
