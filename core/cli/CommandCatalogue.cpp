@@ -10,6 +10,7 @@
 #include "core/cli/CalibrateGenerateLoadingCommand.h"
 #include "core/cli/CalibrateImportAtiCommand.h"
 #include "core/cli/CalibrateListCommand.h"
+#include "core/cli/DbBackupCommand.h"
 #include "core/cli/DbCheckCommand.h"
 #include "core/cli/EmulateCommand.h"
 #include "core/cli/ExperienceExportCommand.h"
@@ -43,6 +44,7 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
 {
     std::vector<std::unique_ptr<Command>> c;
     c.push_back(std::make_unique<DbCheckCommand>());
+    c.push_back(std::make_unique<DbBackupCommand>());
     c.push_back(std::make_unique<UserListCommand>());
     c.push_back(std::make_unique<UserAddCommand>());
     c.push_back(std::make_unique<UserRemoveCommand>());
