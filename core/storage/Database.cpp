@@ -13,6 +13,7 @@
 #include <QSqlQuery>
 #include <QStandardPaths>
 #include <QThread>
+#include <QUrl>
 
 #include <atomic>
 
@@ -23,6 +24,11 @@ using calibration::makeError;
 namespace {
 
 constexpr char kSqliteMagic[] = "SQLite format 3"; // followed by a NUL: 16 bytes in all
+constexpr int kSqliteMagicBytes = 16;
+// The header's write and read format versions (offsets 18 and 19) are 2 in WAL mode, 1 otherwise.
+constexpr int kHeaderBytes = 20;
+constexpr int kWriteFormatOffset = 18;
+constexpr char kWalFormat = 2;
 constexpr int kSqliteNotADb = 26;
 constexpr int kSqliteCorrupt = 11;
 constexpr int kSqliteBusy = 5;
@@ -76,6 +82,35 @@ void dropConnection(const QString &name)
     QSqlDatabase::removeDatabase(name);
 }
 
+/// Checks an open connection to @p path for everything that must hold before it is used:
+/// intact, SplineCell's, not from a newer schema. Returns the file's schema version.
+Expected<int> checkOpened(QSqlDatabase &db, const QString &path, Database::Integrity integrity, int latest)
+{
+    auto check = runIntegrityCheck(db, integrity);
+    if (!check)
+        return makeError(check.error().message, path);
+    if (*check != QLatin1String("ok"))
+        return makeError(QStringLiteral("is corrupt (integrity check: %1); refusing to use it — "
+                                        "restore a backup")
+                             .arg(*check),
+                         path);
+    const QStringList tables = db.tables(QSql::Tables);
+    if (!tables.isEmpty() && !tables.contains(QStringLiteral("schema_version")))
+        return makeError(QStringLiteral("is an SQLite database but not a SplineCell one "
+                                        "(no schema_version table); refusing to change it"),
+                         path);
+    auto version = Migrator::currentVersion(db);
+    if (!version)
+        return makeError(version.error().message, path);
+    if (*version > latest)
+        return makeError(QStringLiteral("was written by a newer SplineCell (schema version %1; "
+                                        "this build knows up to %2); refusing to open it")
+                             .arg(*version)
+                             .arg(latest),
+                         path);
+    return *version;
+}
+
 /// Opens @p path read-only and checks everything that must hold before anything is written.
 Expected<void> preflight(const QString &path, const Database::Options &options, int latest)
 {
@@ -88,32 +123,29 @@ Expected<void> preflight(const QString &path, const Database::Options &options, 
             QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=%1").arg(options.busyTimeoutMs));
         if (!db.open()) {
             result = makeError(QStringLiteral("cannot open: ") + explain(db.lastError()), path);
-        } else if (auto check = runIntegrityCheck(db, options.integrity); !check) {
-            result = makeError(check.error().message, path);
-        } else if (*check != QLatin1String("ok")) {
-            result = makeError(QStringLiteral("is corrupt (integrity check: %1); refusing to use it — "
-                                              "restore a backup")
-                                   .arg(*check),
-                               path);
-        } else {
-            const QStringList tables = db.tables(QSql::Tables);
-            if (!tables.isEmpty() && !tables.contains(QStringLiteral("schema_version"))) {
-                result = makeError(QStringLiteral("is an SQLite database but not a SplineCell one "
-                                                  "(no schema_version table); refusing to change it"),
-                                   path);
-            } else if (auto version = Migrator::currentVersion(db); !version) {
-                result = makeError(version.error().message, path);
-            } else if (*version > latest) {
-                result = makeError(QStringLiteral("was written by a newer SplineCell (schema version %1; "
-                                                  "this build knows up to %2); refusing to open it")
-                                       .arg(*version)
-                                       .arg(latest),
-                                   path);
-            }
+        } else if (auto version = checkOpened(db, path, options.integrity, latest); !version) {
+            result = version.error();
         }
     }
     dropConnection(name);
     return result;
+}
+
+/// Opens @p db on @p path so that nothing is written to the file or created beside it. A file
+/// with no -wal or -journal beside it holds every committed transaction itself, and immutable=1
+/// keeps SQLite from creating -wal and -shm files to read it in WAL mode (a plain read-only
+/// connection would, and leave them behind). With one beside it, its content is part of the
+/// data: SQLite reads it as usual, through the writer's -shm index.
+bool openReadOnlyConnection(QSqlDatabase &db, const QString &path, int busyTimeoutMs)
+{
+    const bool beside = QFileInfo::exists(path + QStringLiteral("-wal"))
+        || QFileInfo::exists(path + QStringLiteral("-journal"));
+    QUrl uri = QUrl::fromLocalFile(path);
+    uri.setQuery(beside ? QStringLiteral("mode=ro") : QStringLiteral("mode=ro&immutable=1"));
+    db.setDatabaseName(uri.toString(QUrl::FullyEncoded));
+    db.setConnectOptions(
+        QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=%1").arg(busyTimeoutMs));
+    return db.open();
 }
 
 Expected<void> exec(QSqlDatabase &db, const QString &sql)
@@ -125,6 +157,13 @@ Expected<void> exec(QSqlDatabase &db, const QString &sql)
 }
 
 } // namespace
+
+QString Database::upgradeHint(const QString &path)
+{
+    return QStringLiteral("`splinecell-cli db migrate --db %1` upgrades it (this changes the file: work on a "
+                          "copy if it must stay as it is)")
+        .arg(path);
+}
 
 QString Database::defaultPath()
 {
@@ -157,25 +196,33 @@ Expected<std::unique_ptr<Database>> Database::open(const QString &requestedPath,
         = options.migrations ? *options.migrations : Schema::migrations();
     const int latest = migrations.empty() ? 0 : migrations.back().version;
 
+    QByteArray header;
     if (fi.exists()) {
         if (!fi.isFile())
             return makeError(QStringLiteral("is not a regular file"), path);
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly))
             return makeError(QStringLiteral("cannot be read: ") + file.errorString(), path);
-        const QByteArray header = file.read(16);
+        header = file.read(kHeaderBytes);
         file.close();
         if (fi.size() > 0) {
-            if (header != QByteArray(kSqliteMagic, 16))
+            if (header.left(kSqliteMagicBytes) != QByteArray(kSqliteMagic, kSqliteMagicBytes))
                 return makeError(QStringLiteral("is not an SQLite database (its first bytes are not the "
                                                 "SQLite header); refusing to open or overwrite it"),
                                  path);
-            if (auto ok = preflight(path, options, latest); !ok)
+            // A read-only open makes the same checks on its own connection.
+            if (auto ok = options.readOnly ? Expected<void> {} : preflight(path, options, latest); !ok)
                 return ok.error();
         }
+        if (options.readOnly)
+            return openReadOnly(path, options, latest, header);
         if (!fi.isWritable())
             return makeError(QStringLiteral("is read-only; SplineCell needs to write to its database"), path);
     } else {
+        if (options.readOnly)
+            return makeError(QStringLiteral("does not exist (opened read-only, so nothing was created: check "
+                                            "the path)"),
+                             path);
         if (!options.create)
             return makeError(QStringLiteral("does not exist"), path);
         if (!QDir().mkpath(fi.absolutePath()))
@@ -235,6 +282,36 @@ Expected<std::unique_ptr<Database>> Database::open(const QString &requestedPath,
     return database;
 }
 
+Expected<std::unique_ptr<Database>> Database::openReadOnly(const QString &path, const Options &options,
+                                                           int latest, const QByteArray &header)
+{
+    std::unique_ptr<Database> database(new Database(path, uniqueConnectionName()));
+    database->m_readOnly = true;
+    database->m_fileJournalMode
+        = header.size() > kWriteFormatOffset && header.at(kWriteFormatOffset) == kWalFormat
+        ? QStringLiteral("wal")
+        : QStringLiteral("delete");
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), database->m_connectionName);
+    if (!openReadOnlyConnection(db, path, options.busyTimeoutMs))
+        return makeError(QStringLiteral("cannot open read-only: ") + explain(db.lastError()), path);
+    auto version = checkOpened(db, path, options.integrity, latest);
+    if (!version)
+        return version.error();
+    if (*version < options.requiredSchemaVersion)
+        return makeError(
+            QStringLiteral("has schema version %1, older than this SplineCell's %2: it has no %3 yet "
+                           "(added in schema version %4). It was opened read-only and left as it "
+                           "was; %5, then try again")
+                .arg(*version)
+                .arg(latest)
+                .arg(options.requiredFor.isEmpty() ? QStringLiteral("tables for this") : options.requiredFor)
+                .arg(options.requiredSchemaVersion)
+                .arg(upgradeHint(path)),
+            path);
+    database->m_schemaVersion = *version;
+    return database;
+}
+
 Expected<DatabaseInfo> Database::info(Integrity integrity) const
 {
     QSqlDatabase db = connection();
@@ -247,7 +324,9 @@ Expected<DatabaseInfo> Database::info(Integrity integrity) const
         out.walSizeBytes = wal.size();
 
     QSqlQuery q(db);
-    if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next())
+    if (m_readOnly)
+        out.journalMode = m_fileJournalMode;
+    else if (q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next())
         out.journalMode = q.value(0).toString();
     auto check = runIntegrityCheck(db, integrity);
     if (!check)
@@ -270,6 +349,8 @@ Expected<DatabaseInfo> Database::info(Integrity integrity) const
 
 Expected<void> Database::transaction(const std::function<Expected<void>(QSqlDatabase &)> &work)
 {
+    if (m_readOnly)
+        return makeError(QStringLiteral("is open read-only here: nothing can be written to it"), m_path);
     QSqlDatabase db = connection();
     if (!db.transaction())
         return makeError(QStringLiteral("cannot begin a transaction: ") + explain(db.lastError()), m_path);
