@@ -1,5 +1,6 @@
 #include "core/cli/AuditListCommand.h"
 
+#include "core/access/AccessSchema.h"
 #include "core/access/AuditLog.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -29,7 +30,9 @@ int AuditListCommand::run(const QCommandLineParser &parser, const QStringList &p
                       .arg(parser.value(QStringLiteral("limit"))));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(
+        parser, out, DatabaseOption::Use::Inspects,
+        DatabaseOption::needing(access::AccessSchema::migration().version, QStringLiteral("audit log")));
     if (!db)
         return kExitFailure;
     QSqlDatabase c = db->connection();

@@ -1,5 +1,6 @@
 #include "core/cli/AuditVerifyCommand.h"
 
+#include "core/access/AccessSchema.h"
 #include "core/access/AuditLog.h"
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
@@ -17,7 +18,9 @@ int AuditVerifyCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("audit verify: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(access::AccessSchema::headMigration().version,
+                                                           QStringLiteral("audit log head")));
     if (!db)
         return kExitFailure;
     QSqlDatabase c = db->connection();

@@ -21,7 +21,9 @@ int CalibrateListCommand::run(const QCommandLineParser &parser, const QStringLis
         out.error(QStringLiteral("calibrate list: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(storage::CalibrationStore::migration().version,
+                                                           QStringLiteral("calibration tables")));
     if (!db)
         return kExitFailure;
     storage::CalibrationStore store(*db);

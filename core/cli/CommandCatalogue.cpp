@@ -11,6 +11,7 @@
 #include "core/cli/CalibrateImportAtiCommand.h"
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbCheckCommand.h"
+#include "core/cli/DbMigrateCommand.h"
 #include "core/cli/EmulateCommand.h"
 #include "core/cli/LearnCommand.h"
 #include "core/cli/MeshSimCommand.h"
@@ -39,6 +40,7 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
 {
     std::vector<std::unique_ptr<Command>> c;
     c.push_back(std::make_unique<DbCheckCommand>());
+    c.push_back(std::make_unique<DbMigrateCommand>());
     c.push_back(std::make_unique<UserListCommand>());
     c.push_back(std::make_unique<UserAddCommand>());
     c.push_back(std::make_unique<UserRemoveCommand>());

@@ -22,6 +22,14 @@ QString DatabaseOption::path(const QCommandLineParser &parser)
     return parser.isSet(kDbOption) ? parser.value(kDbOption) : storage::Database::defaultPath();
 }
 
+storage::Database::Options DatabaseOption::needing(int version, const QString &what)
+{
+    storage::Database::Options options;
+    options.requiredSchemaVersion = version;
+    options.requiredFor = what;
+    return options;
+}
+
 std::unique_ptr<storage::Database> DatabaseOption::open(const QCommandLineParser &parser, CliOutput &out,
                                                         Use use, storage::Database::Options options)
 {
@@ -29,7 +37,7 @@ std::unique_ptr<storage::Database> DatabaseOption::open(const QCommandLineParser
     // The default file is made on first use, folders and all; a named one must be meant.
     if (parser.isSet(kDbOption) && !QFileInfo::exists(file)) {
         const QFileInfo fi(file);
-        if (use == Use::Reads) {
+        if (use != Use::Writes) {
             out.error(calibration::makeError(
                 QStringLiteral("no such database (a command that only reads does not create one: check the "
                                "path)"),
@@ -45,6 +53,18 @@ std::unique_ptr<storage::Database> DatabaseOption::open(const QCommandLineParser
                 fi.absoluteFilePath()));
             return nullptr;
         }
+    }
+    if (use == Use::Inspects) {
+        // Nothing to look at yet, and a read-only command does not make a file to look at.
+        if (!QFileInfo::exists(file)) {
+            out.error(calibration::makeError(
+                QStringLiteral("no database here yet (the app, or a command that writes, creates it; a "
+                               "command that only reads does not: name another with --db)"),
+                QFileInfo(file).absoluteFilePath()));
+            return nullptr;
+        }
+        options.readOnly = true;
+        options.create = false;
     }
     auto db = storage::Database::open(file, options);
     if (!db) {

@@ -3,6 +3,7 @@
 #include "core/cli/DatabaseOption.h"
 #include "core/cli/ExitCode.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 namespace sc::core::cli {
@@ -20,7 +21,12 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
     }
     storage::Database::Options options;
     options.integrity = storage::Database::Integrity::Full;
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Writes, options);
+    // A file that exists is only looked at: opened read-only, so that checking a file from
+    // another plant or an auditor's copy leaves it byte for byte as it was, older schema and
+    // all. A missing one is made (a new, current database), as before: there is nothing to keep.
+    const bool exists = QFileInfo::exists(DatabaseOption::path(parser));
+    auto db = DatabaseOption::open(
+        parser, out, exists ? DatabaseOption::Use::Inspects : DatabaseOption::Use::Writes, options);
     if (!db)
         return kExitFailure;
     auto info = db->info(storage::Database::Integrity::Full);
@@ -37,6 +43,7 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                   {QStringLiteral("schema_version"), info->schemaVersion},
                                   {QStringLiteral("latest_schema_version"), info->latestSchemaVersion},
                                   {QStringLiteral("migrations_applied"), db->migrationsApplied()},
+                                  {QStringLiteral("read_only"), db->isReadOnly()},
                                   {QStringLiteral("journal_mode"), info->journalMode},
                                   {QStringLiteral("integrity"), info->integrityMessage},
                                   {QStringLiteral("integrity_ok"), info->integrityOk},
@@ -45,10 +52,20 @@ int DbCheckCommand::run(const QCommandLineParser &parser, const QStringList &pos
                                   {QStringLiteral("tables"), tables}});
     } else {
         out.text(QStringLiteral("database:        %1").arg(info->path));
-        out.text(QStringLiteral("schema version:  %1 (this build: %2; %3 migration(s) applied now)")
-                     .arg(info->schemaVersion)
-                     .arg(info->latestSchemaVersion)
-                     .arg(db->migrationsApplied()));
+        if (!db->isReadOnly())
+            out.text(QStringLiteral("schema version:  %1 (this build: %2; new file, %3 migration(s) applied)")
+                         .arg(info->schemaVersion)
+                         .arg(info->latestSchemaVersion)
+                         .arg(db->migrationsApplied()));
+        else if (info->schemaVersion < info->latestSchemaVersion)
+            out.text(QStringLiteral("schema version:  %1 (this build: %2; older, left as it is: %3)")
+                         .arg(info->schemaVersion)
+                         .arg(info->latestSchemaVersion)
+                         .arg(storage::Database::upgradeHint(info->path)));
+        else
+            out.text(QStringLiteral("schema version:  %1 (this build: %2; opened read-only, nothing changed)")
+                         .arg(info->schemaVersion)
+                         .arg(info->latestSchemaVersion));
         out.text(QStringLiteral("journal mode:    %1").arg(info->journalMode));
         out.text(QStringLiteral("integrity:       %1").arg(info->integrityMessage));
         out.text(QStringLiteral("size:            %1 bytes (+ %2 bytes of write-ahead log)")

@@ -20,7 +20,9 @@ int PayloadShowCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("payload show: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(
+        parser, out, DatabaseOption::Use::Inspects,
+        DatabaseOption::needing(live::TareStore::migration().version, QStringLiteral("saved payloads")));
     if (!db)
         return kExitFailure;
     auto latest = live::TareStore(*db).latestPayload();

@@ -30,7 +30,9 @@ int ProfileDiffCommand::run(const QCommandLineParser &parser, const QStringList 
     std::unique_ptr<profiles::ProfileStore> store;
     if (!profiles::ProfileReference::isFile(positional[0])
         || !profiles::ProfileReference::isFile(positional[1])) {
-        db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+        db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                  DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                          QStringLiteral("stored tuning profiles")));
         if (!db)
             return kExitFailure;
         store = std::make_unique<profiles::ProfileStore>(*db);

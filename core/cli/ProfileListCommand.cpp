@@ -19,7 +19,9 @@ int ProfileListCommand::run(const QCommandLineParser &parser, const QStringList 
         out.error(QStringLiteral("profile list: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                           QStringLiteral("stored tuning profiles")));
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

@@ -43,7 +43,9 @@ int ProfileProposeCommand::run(const QCommandLineParser &parser, const QStringLi
         out.error(QStringLiteral("profile propose: --k must be a number greater than 0"));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                           QStringLiteral("stored tuning profiles")));
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

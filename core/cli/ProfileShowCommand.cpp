@@ -40,7 +40,9 @@ int ProfileShowCommand::run(const QCommandLineParser &parser, const QStringList 
             return kExitUsage;
         }
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                           QStringLiteral("stored tuning profiles")));
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

@@ -42,7 +42,9 @@ int ProfileWhatifCommand::run(const QCommandLineParser &parser, const QStringLis
         return kExitUsage;
     }
     // The active profile is the database's; nothing is written to it.
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                           QStringLiteral("stored tuning profiles")));
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

@@ -50,7 +50,9 @@ int ReplayCommand::run(const QCommandLineParser &parser, const QStringList &posi
             ids.push_back(id);
         }
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(profiles::ProfileStore::migration().version,
+                                                           QStringLiteral("stored tuning profiles")));
     if (!db)
         return kExitFailure;
     profiles::ProfileStore store(*db);

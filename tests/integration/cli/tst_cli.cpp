@@ -167,7 +167,7 @@ private Q_SLOTS:
         const Run human = cli({QStringLiteral("db"), QStringLiteral("check"), QStringLiteral("--db"), path});
         QCOMPARE(human.exitCode, 0);
         QVERIFY(human.out.contains("schema version"));
-        QVERIFY(human.out.contains("0 migration(s) applied now"));
+        QVERIFY(human.out.contains("opened read-only, nothing changed")); // the second look only reads
     }
 
     void dbCheckRefusesRandomBytes()
