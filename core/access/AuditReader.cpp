@@ -1,13 +1,18 @@
 #include "core/access/AuditReader.h"
 
+#include "core/access/AccessSchema.h"
 #include "core/storage/Database.h"
 
 namespace sc::core::access {
 
 void AuditReader::load(const QString &databasePath, int limit)
 {
+    // Verifying must not change what it verifies: read-only, no migration. A file older than the
+    // log's head cannot be verified completely, and says so.
     storage::Database::Options options;
-    options.create = false;
+    options.readOnly = true;
+    options.requiredSchemaVersion = AccessSchema::headMigration().version;
+    options.requiredFor = QStringLiteral("audit log head");
     auto db = storage::Database::open(databasePath, options);
     if (!db) {
         Q_EMIT failed(db.error().toString());

@@ -18,7 +18,8 @@ public:
     using QObject::QObject;
 
 public Q_SLOTS:
-    /// Opens its own connection (never creates the file), then answers loaded() or failed().
+    /// Opens its own read-only connection (never creates, migrates or writes the file; an older
+    /// file without the log's head fails naming its version), then answers loaded() or failed().
     /// @p limit as in AuditLog::list(); the verification covers the whole log.
     void load(const QString &databasePath, int limit);
 

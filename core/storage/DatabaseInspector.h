@@ -19,8 +19,8 @@ public:
     using QObject::QObject;
 
 public Q_SLOTS:
-    /// Opens @p path without creating it (an older file is migrated, as by any Database::open()),
-    /// then answers inspected() or failed(). A full integrity check reads the whole file.
+    /// Opens @p path read-only (Database::Options::readOnly: nothing is created, migrated or
+    /// written), then answers inspected() or failed(). A full integrity check reads the whole file.
     void inspect(const QString &path, bool fullIntegrityCheck);
 
 Q_SIGNALS:
