@@ -12,6 +12,7 @@
 #include "core/cli/CalibrateListCommand.h"
 #include "core/cli/DbBackupCommand.h"
 #include "core/cli/DbCheckCommand.h"
+#include "core/cli/DbMigrateCommand.h"
 #include "core/cli/EmulateCommand.h"
 #include "core/cli/ExperienceExportCommand.h"
 #include "core/cli/ExperienceImportCommand.h"
@@ -44,6 +45,7 @@ std::vector<std::unique_ptr<Command>> CommandCatalogue::all()
 {
     std::vector<std::unique_ptr<Command>> c;
     c.push_back(std::make_unique<DbCheckCommand>());
+    c.push_back(std::make_unique<DbMigrateCommand>());
     c.push_back(std::make_unique<DbBackupCommand>());
     c.push_back(std::make_unique<UserListCommand>());
     c.push_back(std::make_unique<UserAddCommand>());

@@ -21,7 +21,8 @@ int DbBackupCommand::run(const QCommandLineParser &parser, const QStringList &po
                       : QStringLiteral("db backup: unexpected argument '%1'").arg(positional.at(1)));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    // Read-only: a backup taken before an upgrade must not upgrade the file it copies.
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects);
     if (!db)
         return kExitFailure;
     auto written = storage::DatabaseBackup::write(*db, positional.first());

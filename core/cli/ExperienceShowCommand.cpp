@@ -21,7 +21,9 @@ int ExperienceShowCommand::run(const QCommandLineParser &parser, const QStringLi
         out.error(QStringLiteral("experience show: unexpected argument '%1'").arg(positional.first()));
         return kExitUsage;
     }
-    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Reads);
+    auto db = DatabaseOption::open(parser, out, DatabaseOption::Use::Inspects,
+                                   DatabaseOption::needing(storage::ExperienceStore::migration().version,
+                                                           QStringLiteral("experience tables")));
     if (!db)
         return kExitFailure;
     storage::ExperienceStore store(*db);
