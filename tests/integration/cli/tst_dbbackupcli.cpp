@@ -2,7 +2,9 @@
 // experience as the database; an existing FILE is refused and left as it was; usage errors and a
 // mistyped --db are refused without creating anything.
 #include "tests/support/ProgramRun.h"
+#include "tests/support/SchemaFiles.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -61,6 +63,24 @@ private Q_SLOTS:
         const QJsonObject source = experienceOf(m_db);
         QCOMPARE(source.value(QStringLiteral("assemblies")).toInt(), 8);
         QCOMPARE(experienceOf(copy), source);
+    }
+
+    void anOlderFileIsCopiedAsItIs()
+    {
+        // A backup before an upgrade: the source is read, not migrated; the copy keeps its schema.
+        QTemporaryDir dir;
+        const QString old = dir.filePath(QStringLiteral("old.db"));
+        QVERIFY(sc::tests::makeSchemaFile(old, 3));
+        const QByteArray before = sc::tests::fileDigest(old);
+        const QStringList entries = sc::tests::folderEntries(old);
+        const QString copy = QDir(dir.path()).filePath(QStringLiteral("copies/old-copy.db"));
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("copies")));
+        const Run r = cli({QStringLiteral("db"), QStringLiteral("backup"), copy, QStringLiteral("--db"), old,
+                           QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QStringLiteral("schema_version")).toInt(), 3);
+        QCOMPARE(sc::tests::fileDigest(old), before);
+        QCOMPARE(sc::tests::folderEntries(old), entries);
     }
 
     void refuses_data()

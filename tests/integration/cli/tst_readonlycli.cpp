@@ -5,6 +5,7 @@
 #include "core/profiles/ProfileStore.h"
 #include "core/storage/CalibrationStore.h"
 #include "core/storage/Database.h"
+#include "core/storage/ExperienceStore.h"
 #include "core/storage/Schema.h"
 
 #include "tests/support/ProgramRun.h"
@@ -49,12 +50,14 @@ std::vector<ReadingCommand> readingCommands()
     const int calibrations = storage::CalibrationStore::migration().version;
     const int profiles = profiles::ProfileStore::migration().version;
     const int payloads = live::TareStore::migration().version;
+    const int experience = storage::ExperienceStore::migration().version;
     return {
         {"db check", {"db", "check"}, 0, 0},
         {"audit verify", {"audit", "verify"}, head, 0},
         {"audit list", {"audit", "list"}, audit, 0},
         {"calibrate list", {"calibrate", "list"}, calibrations, 0},
         {"payload show", {"payload", "show"}, payloads, 0},
+        {"experience show", {"experience", "show"}, experience, 0},
         {"profile list", {"profile", "list"}, profiles, 0},
         {"profile show", {"profile", "show", "thesis-default"}, profiles, 0},
         {"profile diff", {"profile", "diff", "thesis-default", "thesis-default"}, profiles, 0},
