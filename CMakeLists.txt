@@ -21,7 +21,7 @@ option(SPLINECELL_BUILD_UI_TESTS "Build the widget tests (off for builds that ru
 option(SPLINECELL_COMPRESS_DEBUG_INFO "Compress the debug sections of SplineCell's objects and programs (-gz)" ON)
 option(SPLINECELL_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(SPLINECELL_BUILD_BENCHMARKS "Build the Google Benchmark programs (label 'bench', not in the default ctest run)" ON)
-set(SPLINECELL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. 'address,undefined'")
+set(SPLINECELL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. 'address,undefined' or 'thread' (not both)")
 
 include(GNUInstallDirs)
 include(cmake/SplineCellTargets.cmake)

@@ -21,6 +21,12 @@ if(SPLINECELL_COMPRESS_DEBUG_INFO AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 if(SPLINECELL_SANITIZE)
+  # ThreadSanitizer and AddressSanitizer each take over the allocator and the shadow memory;
+  # the compilers refuse the pair, so say which option is wrong before the first compile does.
+  string(REPLACE "," ";" _sanitizers "${SPLINECELL_SANITIZE}")
+  if("thread" IN_LIST _sanitizers AND ("address" IN_LIST _sanitizers OR "leak" IN_LIST _sanitizers))
+    message(FATAL_ERROR "SPLINECELL_SANITIZE='${SPLINECELL_SANITIZE}': 'thread' cannot be combined with 'address' or 'leak'")
+  endif()
   target_compile_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(splinecell_options INTERFACE -fsanitize=${SPLINECELL_SANITIZE})
 endif()
