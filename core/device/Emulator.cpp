@@ -87,6 +87,8 @@ struct Emulator::Channel
     /// The serving thread; a QThread so that stop() can wait for it with a bound.
     std::unique_ptr<QThread> thread;
     const std::atomic<bool> *stop = nullptr; ///< the emulator's stop flag, for writeAll()
+    /// Set by the serving thread as its last act; stop() reads it after wait() (see there).
+    std::atomic<bool> ended {false};
 
     mutable std::mutex mutex; // faults and paths
     std::vector<FaultSpec> faults;
@@ -248,9 +250,15 @@ Expected<void> Emulator::start()
     m_stop = false;
     m_stats = {};
     m_running = true;
-    m_robotChannel->thread.reset(QThread::create([this] { runRobot(); }));
+    m_robotChannel->thread.reset(QThread::create([this] {
+        runRobot();
+        m_robotChannel->ended.store(true, std::memory_order_release);
+    }));
     m_robotChannel->thread->setObjectName(QStringLiteral("Emulator robot"));
-    m_sensorChannel->thread.reset(QThread::create([this] { runSensor(); }));
+    m_sensorChannel->thread.reset(QThread::create([this] {
+        runSensor();
+        m_sensorChannel->ended.store(true, std::memory_order_release);
+    }));
     m_sensorChannel->thread->setObjectName(QStringLiteral("Emulator sensor"));
     m_robotChannel->thread->start();
     m_sensorChannel->thread->start();
@@ -279,6 +287,11 @@ void Emulator::stop()
                      ch->link == FaultSpec::Link::Robot ? "robot" : "sensor", kStopWaitMs);
             ch->thread->wait();
         }
+        // wait() orders the loop's end before the teardown below, but through QThread's own
+        // mutex, which ThreadSanitizer cannot see in a Qt not built for it; the flag the loop
+        // set last says the same in C++ terms, so that a TSan run checks this teardown.
+        [[maybe_unused]] const bool ended = ch->ended.load(std::memory_order_acquire);
+        Q_ASSERT(ended);
         ch->thread.reset();
         ch->pty.close();
     }
