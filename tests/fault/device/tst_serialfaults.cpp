@@ -7,11 +7,12 @@
 
 #include <QDeadlineTimer>
 #include <QFile>
+#include <QScopeGuard>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <atomic>
+#include <mutex>
 #include <unistd.h>
 
 using namespace sc::core;
@@ -265,16 +266,30 @@ private Q_SLOTS:
 
     void robotCancelDoesNotWaitForTheTimeout()
     {
-        std::atomic<device::SerialRobotLink *> target {nullptr};
+        // The link the emulator's thread cancels, under a lock: where() returns as soon as it
+        // sees the flag, which cancel() sets before it wakes the waiters, so the emulator's
+        // thread may still be inside cancel() when this thread goes on to destroy the link.
+        struct
+        {
+            std::mutex mutex;
+            device::SerialRobotLink *link = nullptr;
+        } target;
+        const auto setTarget = [&target](device::SerialRobotLink *link) {
+            const std::lock_guard lock(target.mutex);
+            target.link = link;
+        };
         // The cancel comes from the emulator's thread the moment the stall begins: a real event
         // on another thread, as a stop button's would be.
         Bench bench(QStringLiteral("stall:robot:at=1,ms=20000"), device::SensorMode::Polled,
                     [&target](const QString &line) {
-                        if (auto *link = target.load(); link && line.contains("stall"))
-                            link->cancel();
+                        const std::lock_guard lock(target.mutex);
+                        if (target.link && line.contains("stall"))
+                            target.link->cancel();
                     });
         device::SerialRobotLink link(bench.robotSettings(15000));
-        target = &link;
+        setTarget(&link);
+        // Before the link is destroyed, on every way out of this function.
+        const auto forget = qScopeGuard([&setTarget] { setTarget(nullptr); });
         QVERIFY(link.open());
         auto pose = link.where();
         QVERIFY(!pose);
@@ -283,7 +298,6 @@ private Q_SLOTS:
         // Sticky: later calls fail at once too, until the owner clears it.
         QVERIFY(!link.where());
         link.clearCancel();
-        target = nullptr;
     }
 
     void busyAndMissingPorts()
