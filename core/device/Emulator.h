@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <utility>
 
 namespace sc::core::device {
 
@@ -81,6 +82,14 @@ public:
     /// the emulator puts the next part in (as `learn` loads part i for assembly i). Set before
     /// start().
     void setNextPartHook(std::function<void()> hook) { m_nextPart = std::move(hook); }
+    /// @brief Calls @p f under the lock the serving threads call the links under, and returns
+    /// what it returns: the way for another thread (a test) to look at the cell behind the links
+    /// while the emulator runs. @p f must return promptly, as the links must.
+    template<typename F> decltype(auto) withBackends(F &&f)
+    {
+        const std::lock_guard lock(m_backendMutex);
+        return std::forward<F>(f)();
+    }
 
 private:
     struct Channel;

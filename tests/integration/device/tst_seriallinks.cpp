@@ -51,6 +51,14 @@ struct Bench
         QVERIFY2(started, started ? "" : qPrintable(started.error().toString()));
     }
 
+    /// What @p f finds in the cell, read under the emulator's lock of the links: its threads
+    /// change the cell while it serves (the answer to a command is ordered after the change only
+    /// through the pseudo-terminal, not in this process' memory).
+    template<typename F> auto atCell(F f)
+    {
+        return emulator->withBackends([&] { return f(*cell); });
+    }
+
     device::SerialRobotSettings robotSettings() const
     {
         device::SerialRobotSettings s;
@@ -103,7 +111,7 @@ private Q_SLOTS:
         const double openedAt = link.elapsedSeconds();
         QVERIFY(openedAt >= 0.0);
 
-        const cell::Pose home = bench.cell->reportedPose();
+        const cell::Pose home = bench.atCell([](const sim::SimulatedCell &c) { return c.reportedPose(); });
         auto where = link.where();
         QVERIFY2(where, where ? "" : qPrintable(where.error().toString()));
         QVERIFY(near(*where, home));
@@ -113,13 +121,13 @@ private Q_SLOTS:
         auto reached = link.moveTo(target);
         QVERIFY2(reached, reached ? "" : qPrintable(reached.error().toString()));
         QVERIFY(near(*reached, target));
-        QVERIFY(near(bench.cell->reportedPose(), target));
+        QVERIFY(near(bench.atCell([](const sim::SimulatedCell &c) { return c.reportedPose(); }), target));
         const double afterMove = link.elapsedSeconds();
 
         QVERIFY(link.setGripperClosed(false));
-        QVERIFY(!bench.cell->gripperClosed());
+        QVERIFY(!bench.atCell([](const sim::SimulatedCell &c) { return c.gripperClosed(); }));
         QVERIFY(link.setGripperClosed(true));
-        QVERIFY(bench.cell->gripperClosed());
+        QVERIFY(bench.atCell([](const sim::SimulatedCell &c) { return c.gripperClosed(); }));
 
         auto homed = link.home();
         QVERIFY2(homed, homed ? "" : qPrintable(homed.error().toString()));
@@ -342,7 +350,8 @@ private Q_SLOTS:
         QCOMPARE(loaded.load(), 0);
         QVERIFY(link.setGripperClosed(true));
         QCOMPARE(loaded.load(), 1);
-        QCOMPARE(bench.cell->partErrors().index, std::uint64_t(1));
+        QCOMPARE(bench.atCell([](const sim::SimulatedCell &c) { return c.partErrors().index; }),
+                 std::uint64_t(1));
         QVERIFY(link.setGripperClosed(true)); // no release in between
         QCOMPARE(loaded.load(), 1);
     }
