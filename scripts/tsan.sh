@@ -27,7 +27,7 @@ cd "$(dirname "$0")/.."
 build=${SPLINECELL_TSAN_BUILD_DIR:-build/tsan}
 JOBS=$(nproc)
 
-checked='^(unit/device/canceltoken|unit/live/wrenchbuffer|unit/session/saferetract|unit/storage/database|unit/access/|integration/device/seriallinks|integration/cli/runcli|fault/device/serialfaults)$'
+checked='^(unit/device/canceltoken|unit/live/wrenchbuffer|unit/session/saferetract|unit/storage/database|unit/access/.*|integration/device/seriallinks|integration/cli/runcli|fault/device/serialfaults)$'
 eventloop='^(unit/live/csvrecorder|integration/live/ptyrecording|unit/session/sessionoracle|integration/session/serialbatch)$'
 targets=(
   tst_unit_device_canceltoken tst_unit_live_wrenchbuffer tst_unit_session_saferetract
