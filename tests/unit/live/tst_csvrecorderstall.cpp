@@ -152,7 +152,11 @@ private Q_SLOTS:
             startStuck(recorder, *file.buffer, file.path);
         } // ~CsvRecorder: its stop() gives up; the thread is handed to its own finished()
         expectWholeRecording(file.fd);
-        // Lets the thread's deleteLater() run, so that a leak checker sees nothing left.
+        if (QTest::currentTestFailed())
+            return;
+        // The worker deletes itself when its thread finishes (it held the last other share of the
+        // stream); then the QThread's own deleteLater(), queued here, runs: nothing is left over.
+        QTRY_COMPARE_WITH_TIMEOUT(file.buffer.use_count(), 1L, kDrainTimeoutMs);
         QTest::qWait(0);
     }
 };
