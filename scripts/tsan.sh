@@ -5,12 +5,14 @@
 # Suppressions: tests/tsan.supp, only for reports wholly inside Qt, QtTest or glib (each entry
 # says why). Two sets:
 #   checked:    unit/device/canceltoken, unit/live/wrenchbuffer, unit/session/saferetract,
-#               unit/storage/database, unit/access/*, integration/device/seriallinks (Emulator
-#               threads over real pseudo-terminals), integration/cli/runcli (the same in
-#               splinecell-cli), fault/device/serialfaults. Any report fails the script.
-#   event loop: unit/live/csvrecorder, integration/live/ptyrecording (CsvRecorder's worker),
-#               unit/session/sessionoracle, integration/session/serialbatch (CellSession's
-#               worker). Their data crosses threads in Qt's queued calls and signals, ordered by
+#               unit/storage/database, unit/access/{accountstore,auditlog,auditreader,pbkdf2},
+#               integration/device/seriallinks (Emulator threads over real pseudo-terminals),
+#               integration/cli/runcli (the same in splinecell-cli), fault/device/serialfaults.
+#               Any report fails the script.
+#   event loop: unit/live/csvrecorder and csvrecorderstall, integration/live/ptyrecording
+#               (CsvRecorder's worker), unit/session/sessionoracle, integration/session/
+#               serialbatch, unsavedbatch and sessionexperience (CellSession's worker). Their
+#               data crosses threads in Qt's queued calls and signals, ordered by
 #               QtCore's event-queue mutex: a futex that TSan cannot see in Debian's Qt, which is
 #               not built with -fsanitize=thread. So TSan reports the hand-off itself (the
 #               captures of a queued lambda read on the worker, a signal's copied arguments read
@@ -27,15 +29,16 @@ cd "$(dirname "$0")/.."
 build=${SPLINECELL_TSAN_BUILD_DIR:-build/tsan}
 JOBS=$(nproc)
 
-checked='^(unit/device/canceltoken|unit/live/wrenchbuffer|unit/session/saferetract|unit/storage/database|unit/access/.*|integration/device/seriallinks|integration/cli/runcli|fault/device/serialfaults)$'
-eventloop='^(unit/live/csvrecorder|integration/live/ptyrecording|unit/session/sessionoracle|integration/session/serialbatch)$'
+checked='^(unit/device/canceltoken|unit/live/wrenchbuffer|unit/session/saferetract|unit/storage/database|unit/access/(accountstore|auditlog|auditreader|pbkdf2)|integration/device/seriallinks|integration/cli/runcli|fault/device/serialfaults)$'
+eventloop='^(unit/live/csvrecorder|unit/live/csvrecorderstall|integration/live/ptyrecording|unit/session/sessionoracle|integration/session/(serialbatch|unsavedbatch|sessionexperience))$'
 targets=(
   tst_unit_device_canceltoken tst_unit_live_wrenchbuffer tst_unit_session_saferetract
   tst_unit_storage_database tst_unit_access_accountstore tst_unit_access_auditlog
-  tst_unit_access_pbkdf2 tst_integration_device_seriallinks tst_integration_cli_runcli
+  tst_unit_access_pbkdf2 tst_unit_access_auditreader tst_integration_device_seriallinks tst_integration_cli_runcli
   tst_fault_device_serialfaults
-  tst_unit_live_csvrecorder tst_integration_live_ptyrecording tst_unit_session_sessionoracle
-  tst_integration_session_serialbatch
+  tst_unit_live_csvrecorder tst_unit_live_csvrecorderstall tst_integration_live_ptyrecording
+  tst_unit_session_sessionoracle tst_integration_session_serialbatch tst_integration_session_unsavedbatch
+  tst_integration_session_sessionexperience
 )
 
 extra=()
