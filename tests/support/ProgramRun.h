@@ -61,4 +61,15 @@ inline ProgramRun runCli(const QStringList &args, const ProgramOptions &options)
     return runProgram(QStringLiteral(SPLINECELL_CLI_PATH), args, options);
 }
 
+/// @brief splinecell-cli with @p args, as a user at a terminal: @p stdinText typed in (a password
+/// asked for), @p password in SPLINECELL_PASSWORD (for --user).
+inline ProgramRun runCliTyping(const QStringList &args, const QByteArray &stdinText = {},
+                               const QString &password = {})
+{
+    ProgramOptions o;
+    o.stdinText = stdinText;
+    o.password = password;
+    return runCli(args, o);
+}
+
 } // namespace sc::tests

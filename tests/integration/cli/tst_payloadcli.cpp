@@ -22,10 +22,7 @@ using Run = sc::tests::ProgramRun;
 
 Run cli(const QStringList &args, const QByteArray &stdinText = {}, const QString &password = {})
 {
-    sc::tests::ProgramOptions o;
-    o.stdinText = stdinText;
-    o.password = password;
-    return sc::tests::runCli(args, o);
+    return sc::tests::runCliTyping(args, stdinText, password);
 }
 
 } // namespace

@@ -54,6 +54,26 @@ class TestSessionExperience : public QObject
         connect(&cell, &session::CellSession::batchFinished, context, [&o] { ++o.batches; });
     }
 
+    /// A cell worker on a fresh SQLite file in a scratch folder, watched from the first signal.
+    struct ObservedCell
+    {
+        explicit ObservedCell(QObject *context)
+            : cell(optionsFor(path))
+        {
+            observe(cell, o, context);
+        }
+        static session::CellSession::Options optionsFor(const QString &database)
+        {
+            session::CellSession::Options options;
+            options.databasePath = database;
+            return options;
+        }
+        QTemporaryDir dir;
+        QString path = dir.filePath(QStringLiteral("cell.db"));
+        Observed o;
+        session::CellSession cell;
+    };
+
     /// Runs a learned batch of @p n on seed 1 and waits for its end.
     static void runBatch(session::CellSession &cell, Observed &o, int n)
     {
@@ -80,12 +100,9 @@ private Q_SLOTS:
 
     void exportResetImportThroughTheWorker()
     {
-        QTemporaryDir dir;
-        session::CellSession::Options options;
-        options.databasePath = dir.filePath(QStringLiteral("cell.db"));
-        session::CellSession cell(options);
-        Observed o;
-        observe(cell, o, this);
+        ObservedCell c(this);
+        session::CellSession &cell = c.cell;
+        Observed &o = c.o;
         QTRY_COMPARE_WITH_TIMEOUT(o.state, session::CellState::Idle, kTimeoutMs);
         runBatch(cell, o, 20);
         QTRY_VERIFY_WITH_TIMEOUT(o.examples > 0, kTimeoutMs);
@@ -93,7 +110,7 @@ private Q_SLOTS:
         const qint64 states = o.states;
         QCOMPARE(states, o.results.last().experienceStates);
 
-        const QString csv = dir.filePath(QStringLiteral("experience.csv"));
+        const QString csv = c.dir.filePath(QStringLiteral("experience.csv"));
         cell.exportExperience(csv, access::Session::accessControlDisabled());
         auto job = waitForJob(o);
         QVERIFY2(job.first, qPrintable(job.second));
@@ -122,7 +139,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(o.examples > 2 * examples, kTimeoutMs);
 
         // A bad file changes nothing, and says which line.
-        const QString bad = dir.filePath(QStringLiteral("bad.csv"));
+        const QString bad = c.dir.filePath(QStringLiteral("bad.csv"));
         QFile f(bad);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(
@@ -139,12 +156,9 @@ private Q_SLOTS:
 
     void refusedWhileABatchRunsAndBelowEngineer()
     {
-        QTemporaryDir dir;
-        session::CellSession::Options options;
-        options.databasePath = dir.filePath(QStringLiteral("cell.db"));
-        session::CellSession cell(options);
-        Observed o;
-        observe(cell, o, this);
+        ObservedCell c(this);
+        session::CellSession &cell = c.cell;
+        Observed &o = c.o;
         QTRY_COMPARE_WITH_TIMEOUT(o.state, session::CellState::Idle, kTimeoutMs);
         runBatch(cell, o, 3);
         QTRY_VERIFY_WITH_TIMEOUT(o.examples > 0, kTimeoutMs);
@@ -163,7 +177,7 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(o.state, session::CellState::Idle, kTimeoutMs);
         QVERIFY(o.examples >= examples);
 
-        const QString csv = dir.filePath(QStringLiteral("operator.csv"));
+        const QString csv = c.dir.filePath(QStringLiteral("operator.csv"));
         cell.exportExperience(csv, access::Session::anonymousOperator());
         job = waitForJob(o);
         QVERIFY(!job.first);
@@ -178,13 +192,9 @@ private Q_SLOTS:
 
     void aChangeByAnotherConnectionIsPickedUpAtTheNextBatch()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("cell.db"));
-        session::CellSession::Options options;
-        options.databasePath = path;
-        session::CellSession cell(options);
-        Observed o;
-        observe(cell, o, this);
+        ObservedCell c(this);
+        session::CellSession &cell = c.cell;
+        Observed &o = c.o;
         QTRY_COMPARE_WITH_TIMEOUT(o.state, session::CellState::Idle, kTimeoutMs);
         runBatch(cell, o, 20);
         const qint64 learned = o.results.last().experienceStates;
@@ -192,7 +202,7 @@ private Q_SLOTS:
 
         // Another connection (as `splinecell-cli experience reset` does) forgets the experience.
         {
-            auto db = storage::Database::open(path);
+            auto db = storage::Database::open(c.path);
             QVERIFY2(static_cast<bool>(db), db ? "" : qPrintable(db.error().toString()));
             storage::ExperienceStore store(**db);
             QVERIFY(store.reset(access::Session::accessControlDisabled(), nullptr));
